@@ -52,13 +52,33 @@ struct EarthAtState {
 // Transport-rate gains k_xi, k_eta, k_s (seed eq. 7) written without cos(phi) in a denominator:
 // with k2 = 1/(R_N + H), k3 = 1/(M + H) and R_N - M = a e^2 cos^2(phi) / w^3 (w^2 = 1 - e^2 s^2),
 //   k3 - k2 = D cos^2(phi),  D = a e^2 k2 k3 / w^3,
-// so that k_xi = k2 + D C20^2, k_eta = k2 + D C21^2, k_s = -D C20 C21.
+// so that k_xi = k2 + D C20^2, k_eta = k2 + D C21^2, k_s = -D C20 C21. They are carried
+// multiplied by a (dimensionless, near 1), and the transport rate divides by a once at the end
+// (divide_by_semi_major_axis).
 template <class P>
 struct TransportGains {
-  typename P::curvature k_xi;
-  typename P::curvature k_eta;
-  typename P::curvature k_s;
+  typename P::dcm a_k_xi;
+  typename P::dcm a_k_eta;
+  typename P::dcm a_k_s;
 };
+
+// x / a, a = 6378137 m, rounded once into R. Fixed point carries 1/a as m 2^-23 with
+// m = 2^23 / a = 1.3152... in the 60-bit format of P::dcm, so that the quotient keeps the full
+// relative precision of its format: 1/a = 1.57e-7 itself in a Q1.62 word would have 40 significant
+// bits (relative error 1.4e-12, which as a transport-rate error tilts the platform by 3e-14 rad in
+// 10 minutes). Floating point: x times the rounded 1/a.
+template <class P, class R, class X>
+[[nodiscard]] constexpr R divide_by_semi_major_axis(X x) {
+  if constexpr (is_fixed_v<R>) {
+    using D = typename P::dcm;
+    constexpr D m = lit<D>("1.3152128905352769938933578880478735405025009654073");
+    return R::from_raw(sins::detail::mul_raw<sins::detail::WiderWide<X, D>,
+                                             typename R::storage_type, typename R::overflow_policy>(
+        x.raw(), m.raw(), X::frac_bits, D::frac_bits + 23, R::frac_bits));
+  } else {
+    return x * Wgs84<R>::inv_a_per_m;
+  }
+}
 
 // The reciprocals the model needs: 1/w = R_N/a, a k2 = a/(R_N + H) and a k3 = a/(M + H).
 //
@@ -95,8 +115,7 @@ template <class P>
                                                           typename P::height h_m) {
   using D = typename P::dcm;
   const D s2 = s * s;
-  return {s2, lit<D>("1") - Wgs84<D>::e2 * s2,
-          sins::mul<D>(h_m, Wgs84<typename P::curvature>::inv_a_per_m)};
+  return {s2, lit<D>("1") - Wgs84<D>::e2 * s2, divide_by_semi_major_axis<P, D>(h_m)};
 }
 
 }  // namespace detail
@@ -141,29 +160,29 @@ template <class P>
                                                        const math::Vec3<typename P::vel>& v_n,
                                                        const EarthReciprocals<P>& r) {
   using D = typename P::dcm;
-  using C = typename P::curvature;
   using Rate = typename P::rate;
   using A = typename P::accel;
   using K = Wgs84<D>;
 
   const D one = lit<D>("1");
-  const D inv_w3 = r.inv_w3;
-  const C inv_a = Wgs84<C>::inv_a_per_m;
-  const C k2 = sins::mul<C>(r.kappa2, inv_a);
-  const C d_gain = sins::mul<C>(((K::e2 * r.kappa2) * r.kappa3) * inv_w3, inv_a);  // D
+  const D d_gain = ((K::e2 * r.kappa2) * r.kappa3) * r.inv_w3;  // a D
   const TransportGains<P> gains{
-      k2 + sins::mul<C>(d_gain, c20 * c20),
-      k2 + sins::mul<C>(d_gain, c21 * c21),
-      -sins::mul<C>(d_gain, c20 * c21),
+      r.kappa2 + d_gain * (c20 * c20),
+      r.kappa2 + d_gain * (c21 * c21),
+      -(d_gain * (c20 * c21)),
   };
 
   EarthAtState<P> out{};
   const Rate u = earth_rate_radps<Rate>;
   out.omega_ie_n = {{sins::mul<Rate>(u, c20), sins::mul<Rate>(u, c21), sins::mul<Rate>(u, s)}};
-  // seed eq. 7: omega_EN^N = (k_s V1 - k_eta V2, k_xi V1 - k_s V2, 0)
-  out.omega_en_n = {{sins::mul<Rate>(gains.k_s, v_n.v[0]) - sins::mul<Rate>(gains.k_eta, v_n.v[1]),
-                     sins::mul<Rate>(gains.k_xi, v_n.v[0]) - sins::mul<Rate>(gains.k_s, v_n.v[1]),
-                     Rate{}}};
+  // seed eq. 7: omega_EN^N = (k_s V1 - k_eta V2, k_xi V1 - k_s V2, 0), as (a k V) / a
+  using V = typename P::vel;
+  const V a_omega_en_x =
+      sins::difference_of_products<V>(gains.a_k_s, v_n.v[0], gains.a_k_eta, v_n.v[1]);
+  const V a_omega_en_y =
+      sins::difference_of_products<V>(gains.a_k_xi, v_n.v[0], gains.a_k_s, v_n.v[1]);
+  out.omega_en_n = {{divide_by_semi_major_axis<P, Rate>(a_omega_en_x),
+                     divide_by_semi_major_axis<P, Rate>(a_omega_en_y), Rate{}}};
 
   // g0 = gamma_e (1 + k s^2) / w;  g = g0 [1 - 2 eta (1 + f + m - 2 f s^2) + 3 eta^2]
   const D height_factor = (one - (lit<D>("2") * r.eta) * (K::one_plus_f_plus_m - K::two_f * r.s2)) +

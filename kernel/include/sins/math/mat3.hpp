@@ -202,28 +202,29 @@ template <Scalar T>
 // (C (I + 1/2 (I - C^T C)) is the same matrix, since (C C^T) C = C (C^T C)); see also Savage,
 // Strapdown Analytics, 2nd ed., sect. 7.1.1.3.
 //
-// Evaluation: R = mul_transpose(C, C) - I (exactly symmetric), K = R * C, C'_ij = C_ij - 1/2 K_ij.
+// Evaluation: H = 1/2 (C C^T - I) (exactly symmetric; the halving folded into the rounding of
+// each row product, detail::half_sum_of_products), then C'_ij = C_ij - (H C)_ij. For floating
+// point this is bit for bit C - 1/2 (R C) with R = C C^T - I, since halving is exact.
 // Straight-line code: no branches, the same operations on every call. An exactly orthonormal C
-// whose products are exact (identity, signed permutations) gives R = 0 and is returned unchanged.
+// whose products are exact (identity, signed permutations) gives H = 0 and is returned unchanged.
 template <Scalar T>
 [[nodiscard]] constexpr Mat3<T> orthonormalize_step(const Mat3<T>& c) {
   constexpr T half = lit<T>("0.5");
-  // C C^T - I is symmetric: its six distinct elements are the row dot products, and the lower
-  // triangle is mirrored (the same bits as mul_transpose, without the three redundant sums).
-  const T one = lit<T>("1");
-  const auto row_dot = [&](std::size_t i, std::size_t j) {
-    return detail::sum_of_products(c.m[i][0], c.m[j][0], c.m[i][1], c.m[j][1], c.m[i][2],
-                                   c.m[j][2]);
+  // 1/2 (C C^T - I) is symmetric: its six distinct elements are the halved row dot products, and
+  // the lower triangle is mirrored.
+  const auto half_row_dot = [&](std::size_t i, std::size_t j) {
+    return detail::half_sum_of_products(c.m[i][0], c.m[j][0], c.m[i][1], c.m[j][1], c.m[i][2],
+                                        c.m[j][2]);
   };
-  const T e01 = row_dot(0U, 1U);
-  const T e02 = row_dot(0U, 2U);
-  const T e12 = row_dot(1U, 2U);
-  const Mat3<T> residual{{{row_dot(0U, 0U) - one, e01, e02},
-                          {e01, row_dot(1U, 1U) - one, e12},
-                          {e02, e12, row_dot(2U, 2U) - one}}};
-  const Mat3<T> correction = residual * c;
+  const T h01 = half_row_dot(0U, 1U);
+  const T h02 = half_row_dot(0U, 2U);
+  const T h12 = half_row_dot(1U, 2U);
+  const Mat3<T> half_residual{{{half_row_dot(0U, 0U) - half, h01, h02},
+                               {h01, half_row_dot(1U, 1U) - half, h12},
+                               {h02, h12, half_row_dot(2U, 2U) - half}}};
+  const Mat3<T> correction = half_residual * c;
   return detail::generate_mat3<T>(
-      [&](std::size_t i, std::size_t j) { return c.m[i][j] - half * correction.m[i][j]; });
+      [&](std::size_t i, std::size_t j) { return c.m[i][j] - correction.m[i][j]; });
 }
 
 }  // namespace sins::math

@@ -1,7 +1,7 @@
 // Vector and matrix products whose operands and result may be different scalar types.
 //
 // A fixed-point preset keeps each quantity family in its own format, so a direction-cosine matrix
-// times a specific force, or a curvature times a velocity, names its result format R. Sums of
+// times a specific force, or a transport gain times a velocity, names its result format R. Sums of
 // products go through sins::sum_of_products<R> and sins::difference_of_products<R> (traits.hpp):
 // floating point rounds each product and sums in the order (p0 + p1) + p2, exactly the bits of the
 // homogeneous operations in vec3.hpp and mat3.hpp; fixed point rounds the exact sum once.

@@ -40,6 +40,20 @@ template <Scalar T>
   return sins::sum_of_products<T>(p0, q0, p1, q1, p2, q2);
 }
 
+// Half the three-term product sum. Floating point: the rounded sum times 1/2 (exact). Fixed point:
+// the exact sum rounded once into a format with one fraction bit fewer, read back with the same
+// raw value: round(sum * 2^(F-1)) * 2^-F, one rounding of sum/2 (instead of rounding the sum and
+// then its half).
+template <Scalar T>
+[[nodiscard]] constexpr T half_sum_of_products(T p0, T q0, T p1, T q1, T p2, T q2) {
+  if constexpr (is_fixed_v<T>) {
+    using Wider = Fixed<typename T::storage_type, T::frac_bits - 1, typename T::overflow_policy>;
+    return T::from_raw(sins::sum_of_products<Wider>(p0, q0, p1, q1, p2, q2).raw());
+  } else {
+    return sins::sum_of_products<T>(p0, q0, p1, q1, p2, q2) * lit<T>("0.5");
+  }
+}
+
 }  // namespace detail
 
 // a == b: every component compares equal (so +0 == -0, NaN != NaN for floating point).

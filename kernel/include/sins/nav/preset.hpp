@@ -15,14 +15,13 @@ namespace sins::nav {
 // One floating type for every family.
 template <class Float>
 struct FloatPreset {
-  using dcm = Float;        // direction cosines, rotation-vector coefficients, dimensionless ratios
-  using angle = Float;      // rad: rotation vectors per step, output angles
-  using rate = Float;       // rad/s: body and frame rates
-  using accel = Float;      // m/s^2: specific force, gravity, Coriolis terms
-  using vel = Float;        // m/s: velocity and velocity increments
-  using height = Float;     // m: ellipsoidal height
-  using curvature = Float;  // 1/m: k2 = 1/(R_N + H), k3 = 1/(M + H)
-  using time = Float;       // s: the step tau
+  using dcm = Float;     // direction cosines, rotation-vector coefficients, dimensionless ratios
+  using angle = Float;   // rad: rotation vectors per step, output angles
+  using rate = Float;    // rad/s: body and frame rates
+  using accel = Float;   // m/s^2: specific force, gravity, Coriolis terms
+  using vel = Float;     // m/s: velocity and velocity increments
+  using height = Float;  // m: ellipsoidal height
+  using time = Float;    // s: the step tau
 };
 
 // orthonormalize_in_turn: the re-orthonormalisation schedule (navigator.hpp).
@@ -41,14 +40,13 @@ struct PresetF64 : FloatPreset<double> {
 struct PresetQ64 {
   static constexpr const char* name = "q64";
   static constexpr bool orthonormalize_in_turn = true;
-  using dcm = Fixed<std::int64_t, 60>;        // Q3.60: |x| < 8, LSB 8.7e-19
-  using angle = Fixed<std::int64_t, 60>;      // Q3.60: |x| < 8 rad, LSB 8.7e-19 rad
-  using rate = Fixed<std::int64_t, 55>;       // Q8.55: |x| < 256 rad/s, LSB 2.8e-17 rad/s
-  using accel = Fixed<std::int64_t, 52>;      // Q11.52: |x| < 2048 m/s^2, LSB 2.2e-16 m/s^2
-  using vel = Fixed<std::int64_t, 52>;        // Q11.52: |x| < 2048 m/s, LSB 2.2e-16 m/s
-  using height = Fixed<std::int64_t, 45>;     // Q18.45: |x| < 262 km, LSB 2.8e-14 m
-  using curvature = Fixed<std::int64_t, 62>;  // Q1.62: LSB 2.2e-19 1/m (k ~ 1.6e-7: 40 bits)
-  using time = Fixed<std::int64_t, 60>;       // Q3.60: LSB 8.7e-19 s
+  using dcm = Fixed<std::int64_t, 60>;     // Q3.60: |x| < 8, LSB 8.7e-19
+  using angle = Fixed<std::int64_t, 60>;   // Q3.60: |x| < 8 rad, LSB 8.7e-19 rad
+  using rate = Fixed<std::int64_t, 55>;    // Q8.55: |x| < 256 rad/s, LSB 2.8e-17 rad/s
+  using accel = Fixed<std::int64_t, 52>;   // Q11.52: |x| < 2048 m/s^2, LSB 2.2e-16 m/s^2
+  using vel = Fixed<std::int64_t, 52>;     // Q11.52: |x| < 2048 m/s, LSB 2.2e-16 m/s
+  using height = Fixed<std::int64_t, 45>;  // Q18.45: |x| < 262 km, LSB 2.8e-14 m
+  using time = Fixed<std::int64_t, 60>;    // Q3.60: LSB 8.7e-19 s
 };
 
 }  // namespace sins::nav

@@ -165,9 +165,8 @@ template <class W, class SR, class Overflow, class SA, class SB>
 // can run the native and the portable 128-bit paths against each other.
 //
 // With a built-in wide type (std::uint64_t, unsigned __int128) the product is formed signed and
-// rounded from its floor (q = floor(p / 2^s), then +1 when the remainder is above one half, or
-// exactly one half and q is odd): fewer instructions than the magnitude form, and the same result,
-// since rounding to nearest even is symmetric. The tests run both forms against each other.
+// rounded by shr_round_even_signed: fewer instructions than the magnitude form, and the same
+// result, since rounding to nearest even is symmetric. The tests run both forms against each other.
 template <class W>
 struct SignedWide {
   using type = void;  // no signed counterpart: the magnitude form is used
@@ -183,33 +182,58 @@ struct SignedWide<NativeU128> {
 };
 #endif
 
+// The signed wide value q narrowed to SR with the overflow policy: q fits iff sign-extending its
+// low word gives q back; otherwise saturation takes max() or min() by the sign of q (the bound
+// ~0 ^ max = min for negative q, 0 ^ max = max otherwise). Branch-free.
+template <class SR, class Overflow, class I>
+[[nodiscard]] constexpr SR narrow_signed(I q) {
+  using U = UnsignedOf<SR>;
+  const auto low = static_cast<U>(q);
+  const bool overflow = static_cast<I>(static_cast<SR>(low)) != q;
+  record_fixed_status(overflow, FixedStatus::overflow);
+  if constexpr (Overflow::saturates) {
+    constexpr U kMaxPositive = static_cast<U>(std::numeric_limits<SR>::max());
+    const U bound = static_cast<U>(static_cast<U>(q >> (sizeof(I) * 8U - 1U)) ^ kMaxPositive);
+    const U mask = static_cast<U>(U{0} - static_cast<U>(overflow));
+    return static_cast<SR>(static_cast<U>(low ^ ((low ^ bound) & mask)));
+  } else {
+    return static_cast<SR>(low);
+  }
+}
+
+// floor(x / 2^shift) rounded to nearest, ties to even, for a signed wide x and 1 <= shift < bits,
+// as one addition and one arithmetic shift: with q0 = floor(x / 2^shift) and b its lowest bit,
+//   round(x / 2^shift) = floor((x + 2^(shift-1) - 1 + b) / 2^shift).
+// (Remainder r below one half: the addend keeps the sum below the next multiple; above one half
+// it reaches it; exactly one half: it reaches it iff b = 1, i.e. q0 odd.) |x| + 2^shift must fit I.
+template <class I, class W>
+[[nodiscard]] constexpr I shr_round_even_signed(I x, unsigned shift) {
+  const auto bits = static_cast<W>(x);
+  if constexpr (sizeof(W) > sizeof(std::uint64_t)) {
+    if (shift < 64U) {
+      // The addend fits one word: one add with carry instead of two wide additions.
+      const auto low = static_cast<std::uint64_t>(bits);
+      const std::uint64_t addend =
+          ((std::uint64_t{1} << (shift - 1U)) - 1U) + ((low >> shift) & 1U);
+      return static_cast<I>(static_cast<I>(static_cast<W>(bits + static_cast<W>(addend))) >> shift);
+    }
+  }
+  const W floor_bit = static_cast<W>(static_cast<W>(bits >> shift) & 1U);
+  const W half_minus_one = static_cast<W>((W{1} << (shift - 1U)) - 1U);
+  return static_cast<I>(static_cast<I>(static_cast<W>(bits + half_minus_one + floor_bit)) >> shift);
+}
+
 template <class W, class SR, class Overflow, class SA, class SB>
 [[nodiscard]] constexpr SR mul_raw(SA a, SB b, int fa, int fb, int fr) {
   using I = typename SignedWide<W>::type;
   if constexpr (std::is_void_v<I>) {
     return mul_raw_magnitude<W, SR, Overflow>(a, b, fa, fb, fr);
   } else {
+    // |a b| <= 2^(2n-2) for n-bit operands, so the rounding addend cannot overflow I.
     const auto shift = static_cast<unsigned>(fa + fb - fr);
     const I product = static_cast<I>(static_cast<I>(a) * static_cast<I>(b));
-    const I floor_q = static_cast<I>(product >> shift);  // arithmetic shift: floor (C++20)
-    const W one{1};
-    const W rem = static_cast<W>(static_cast<W>(product) & static_cast<W>((one << shift) - 1U));
-    const W half = static_cast<W>((one << shift) >> 1U);
-    const bool round_up = (shift != 0U) & ((rem > half) | ((rem == half) & ((floor_q & 1) != 0)));
-    const I q = static_cast<I>(floor_q + static_cast<I>(round_up));
-    constexpr auto kMax = static_cast<I>(std::numeric_limits<SR>::max());
-    constexpr auto kMin = static_cast<I>(std::numeric_limits<SR>::min());
-    const bool overflow = (q > kMax) | (q < kMin);
-    record_fixed_status(overflow, FixedStatus::overflow);
-    using U = UnsignedOf<SR>;
-    const auto wrapped = static_cast<U>(static_cast<W>(q));
-    if constexpr (Overflow::saturates) {
-      constexpr U kMaxPositive = static_cast<U>(std::numeric_limits<SR>::max());
-      const U bound = static_cast<U>(kMaxPositive + static_cast<U>(q < 0));
-      return static_cast<SR>(select_bits(overflow, bound, wrapped));
-    } else {
-      return static_cast<SR>(wrapped);
-    }
+    const I q = shift == 0U ? product : shr_round_even_signed<I, W>(product, shift);
+    return narrow_signed<SR, Overflow>(q);
   }
 }
 
@@ -449,39 +473,40 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
 
 namespace detail {
 
-// Exact sum of signed products p_0 + p_1 + p_2, each |p_i| < 2^(2n-2) for n-bit storage, rounded
-// to nearest even after a right shift by `shift` (>= 2) and narrowed with the overflow policy.
-// Three such products can exceed the signed wide range, so each is split as p = 4 q + r
-// (q = floor(p / 4), 0 <= r < 4): the q sum and the r sum both fit, and the exact total is
-// 4 (sum q + floor(sum r / 4)) + (sum r mod 4).
+// Exact sum of signed products S = p_0 + p_1 + p_2, each |p_i| <= 2^(2n-2) for n-bit storage,
+// rounded to nearest even after a right shift by `shift` (>= 2) and narrowed with the overflow
+// policy. Three such products can exceed the signed wide range, so S is carried halved:
+//   H = sum (p_i >> 1) + (L >> 1),  L = sum (p_i & 1),  S = 2 H + l,  l = L & 1,
+// with |H| < 2^(2n-1). Then floor(S / 2^s) = floor(H / 2^(s-1)), whose lowest bit b is bit s-1
+// of H, and the rounding of shr_round_even_signed on S becomes, on H,
+//   round(S / 2^s) = floor((H + 2^(s-2) - 1 + (b | l)) / 2^(s-1))
+// (the addend 2^(s-1) - 1 + b + l on S, halved and floored, is 2^(s-2) - 1 + (b | l)).
 template <class SR, class Overflow, class I, class W>
 [[nodiscard]] constexpr SR round_sum_of_products(I p0, I p1, I p2, unsigned shift) {
-  const W r_sum = static_cast<W>((static_cast<W>(p0) & 3U) + (static_cast<W>(p1) & 3U) +
-                                 (static_cast<W>(p2) & 3U));
-  const I q = static_cast<I>(static_cast<I>(static_cast<I>(p0 >> 2) + static_cast<I>(p1 >> 2)) +
-                             static_cast<I>(static_cast<I>(p2 >> 2) + static_cast<I>(r_sum >> 2U)));
-  const W r = static_cast<W>(r_sum & 3U);
-  const unsigned s = shift - 2U;
-  const W one{1};
-  const I floor_q = static_cast<I>(q >> s);
-  const W rem = static_cast<W>(
-      (static_cast<W>(static_cast<W>(q) & static_cast<W>((one << s) - 1U)) << 2U) | r);
-  const W half = static_cast<W>(one << (shift - 1U));
-  const bool round_up = (rem > half) | ((rem == half) & ((floor_q & 1) != 0));
-  const I total = static_cast<I>(floor_q + static_cast<I>(round_up));
-  constexpr auto kMax = static_cast<I>(std::numeric_limits<SR>::max());
-  constexpr auto kMin = static_cast<I>(std::numeric_limits<SR>::min());
-  const bool overflow = (total > kMax) | (total < kMin);
-  record_fixed_status(overflow, FixedStatus::overflow);
-  using U = UnsignedOf<SR>;
-  const auto wrapped = static_cast<U>(static_cast<W>(total));
-  if constexpr (Overflow::saturates) {
-    constexpr U kMaxPositive = static_cast<U>(std::numeric_limits<SR>::max());
-    return static_cast<SR>(
-        select_bits(overflow, static_cast<U>(kMaxPositive + static_cast<U>(total < 0)), wrapped));
-  } else {
-    return static_cast<SR>(wrapped);
+  // The low bits need one word only.
+  using Word = std::conditional_t<(sizeof(W) > sizeof(std::uint64_t)), std::uint64_t, W>;
+  const auto low_bits = static_cast<Word>(
+      (static_cast<Word>(p0) & 1U) + (static_cast<Word>(p1) & 1U) + (static_cast<Word>(p2) & 1U));
+  const I halved = static_cast<I>(
+      static_cast<I>(static_cast<I>(p0 >> 1) + static_cast<I>(p1 >> 1)) +
+      static_cast<I>(static_cast<I>(p2 >> 1) + static_cast<I>(static_cast<W>(low_bits >> 1U))));
+  // round(S / 2^s) = round_even(H / 2^(s-1)) with the tie broken by b | l instead of b.
+  const unsigned halved_shift = shift - 1U;
+  const auto bits = static_cast<W>(halved);
+  if constexpr (sizeof(W) > sizeof(std::uint64_t)) {
+    if (halved_shift < 64U) {
+      const auto low = static_cast<std::uint64_t>(bits);
+      const std::uint64_t addend = (((std::uint64_t{1} << halved_shift) >> 1U) - 1U) +
+                                   (((low >> halved_shift) | low_bits) & 1U);
+      return narrow_signed<SR, Overflow>(static_cast<I>(
+          static_cast<I>(static_cast<W>(bits + static_cast<W>(addend))) >> halved_shift));
+    }
   }
+  const W round_bit =
+      static_cast<W>((static_cast<W>(bits >> halved_shift) | static_cast<W>(low_bits)) & 1U);
+  const W addend = static_cast<W>(((W{1} << halved_shift) >> 1U) - 1U);  // 2^(s-2) - 1
+  return narrow_signed<SR, Overflow>(
+      static_cast<I>(static_cast<I>(static_cast<W>(bits + addend + round_bit)) >> halved_shift));
 }
 
 // The same on the portable two-word type: products formed from magnitudes and negated as needed.
