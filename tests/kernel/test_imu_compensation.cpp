@@ -1,7 +1,9 @@
 // Sensor pre-processing: the seed's axes, calibration inversion, and the size effect.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "nav_test_support.hpp"
 #include "sins/imu/compensation.hpp"
@@ -110,6 +112,75 @@ TEST(ImuCompensation, RecoversRateAndReferencePointForceF64) {
 
 TEST(ImuCompensation, RecoversRateAndReferencePointForceQ64) {
   check_compensation<PresetQ64>(1e-12, 1e-9);
+}
+
+// Increments of the same motion: omega(t) = w0 + w1 t, so Delta theta = w0 tau + w1 (t1^2 - t0^2)/2
+// and the lever-arm integrals in closed form:
+//   int (w1 x r) dt = tau w1 x r,
+//   int omega x (omega x r) dt = int (omega . r) omega - |omega|^2 r dt, with omega linear in t
+// (integrated exactly by Simpson's rule, the integrand being quadratic).
+template <class P>
+void check_increment_compensation(double tolerance_angle, double tolerance_dv) {
+  using sins::math::cross;
+  using sins::test::from_host;
+  using sins::test::to_host;
+  const double tau = 0.001;
+  auto params = sins::imu::seed_unit<P>(from_host<typename P::time>(tau));
+  const Vec3<double> b_gyro{{1e-5, -2e-5, 3e-6}};
+  const Vec3<double> b_acc{{0.044, -0.0003, 0.0098}};
+  params.gyro.bias = sins::test::vec_from_host<typename P::rate>(b_gyro);
+  params.accel.bias = sins::test::vec_from_host<typename P::accel>(b_acc);
+  sins::imu::Compensator<P> comp(params);
+  const Mat3<double> gyro_to_body = sins::imu::seed_gyro_to_body<double>();
+  const Mat3<double> acc_to_body = sins::imu::seed_accel_to_body<double>();
+  const Vec3<double> r[3] = {sins::imu::SeedAccelerometerPositions<double>::body_x,
+                             sins::imu::SeedAccelerometerPositions<double>::body_y,
+                             sins::imu::SeedAccelerometerPositions<double>::body_z};
+  const Vec3<double> w0{{0.5, -1.0, 2.0}};
+  const Vec3<double> w1{{20.0, 10.0, -30.0}};  // rad/s^2
+  const Vec3<double> f0{{1.0, 9.8, -0.5}};
+  const auto omega_at = [&](double t) { return w0 + t * w1; };
+  const auto centripetal = [&](double t, const Vec3<double>& rk) {
+    const Vec3<double> w = omega_at(t);
+    return cross(w, cross(w, rk));
+  };
+  double worst_dv = 0.0;
+  for (int m = 1; m <= 50; ++m) {
+    const double t0 = (m - 1) * tau;
+    const double t1 = m * tau;
+    const Vec3<double> dtheta = tau * w0 + (0.5 * (t1 * t1 - t0 * t0)) * w1;
+    Vec3<double> dv_body{};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3<double> simpson =
+          (tau / 6.0) * ((centripetal(t0, r[k]) + 4.0 * centripetal(0.5 * (t0 + t1), r[k])) +
+                         centripetal(t1, r[k]));
+      dv_body.v[k] = (tau * f0 + tau * cross(w1, r[k]) + simpson).v[k];
+    }
+    const Vec3<double> gyro_raw = sins::math::transpose_mul(gyro_to_body, dtheta) + tau * b_gyro;
+    const Vec3<double> acc_raw = sins::math::transpose_mul(acc_to_body, dv_body) + tau * b_acc;
+    const auto out = comp.compensate_increments(
+        sins::imu::SensorIncrements<P>{sins::test::vec_from_host<typename P::angle>(gyro_raw),
+                                       sins::test::vec_from_host<typename P::vel>(acc_raw)});
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(to_host(out.dtheta_b_rad.v[k]), dtheta.v[k], tolerance_angle) << "m=" << m;
+      if (m > 1) {  // from the second increment on, the change of rate is known
+        const double error = std::abs(to_host(out.dv_b_mps.v[k]) - tau * f0.v[k]);
+        worst_dv = std::max(worst_dv, error);
+        EXPECT_LT(error, tolerance_dv) << "m=" << m << " k=" << k;
+      }
+    }
+  }
+  // Uncompensated, the lever-arm terms would be ~tau |omega|^2 |r| ~ 2e-4 m/s per increment.
+  std::printf("[ figures  ] size effect on increments: worst residual %.3e m/s per increment\n",
+              worst_dv);
+}
+
+TEST(ImuCompensation, IncrementsRecoverReferencePointVelocityIncrementF64) {
+  check_increment_compensation<PresetF64>(1e-15, 1e-14);
+}
+
+TEST(ImuCompensation, IncrementsRecoverReferencePointVelocityIncrementQ64) {
+  check_increment_compensation<PresetQ64>(1e-15, 1e-14);
 }
 
 TEST(ImuCompensation, SizeEffectIsLargeEnoughToMatter) {

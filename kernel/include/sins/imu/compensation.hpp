@@ -14,6 +14,18 @@
 //   omega_dot x r_k ~ (omega_m - omega_{m-1}) x (r_k / tau),
 // so the lever arms are also stored divided by tau (m/s) and no division happens in the cycle. On
 // the first sample omega_dot is taken as zero.
+//
+// Increment input (Delta theta, Delta v over each interval): the bias becomes b tau per
+// increment, and accelerometer k's increment carries the integral of the lever-arm terms over
+// the interval. With the mean rate Delta theta / tau standing for omega,
+//   int omega_dot x r_k dt   = (omega(t_m) - omega(t_m-1)) x r_k
+//                           ~ (Delta theta_m - Delta theta_m-1) x (r_k / tau),
+//   int omega x (omega x r_k) dt ~ Delta theta_m x (Delta theta_m x (r_k / tau))
+//                                 + 1/12 d x (d x (r_k / tau)),  d = Delta theta_m - Delta
+//                                 theta_m-1.
+// For omega linear in time, omega = mean + omega_dot (t - t_mid), the centripetal integral is
+// tau mean x (mean x r) + (tau^3 / 12) omega_dot x (omega_dot x r), and d = omega_dot tau^2: both
+// terms are then exact. Again no division in the cycle.
 #pragma once
 
 #include "sins/math/mat3.hpp"
@@ -29,6 +41,13 @@ template <class P>
 struct SensorSample {
   math::Vec3<typename P::rate> gyro_radps;
   math::Vec3<typename P::accel> accel_mps2;
+};
+
+// One raw increment sample in sensor axes over (t_{m-1}, t_m] (FOG_X/Y/Z in rad, ACC_X/Y/Z in m/s).
+template <class P>
+struct SensorIncrements {
+  math::Vec3<typename P::angle> gyro_rad;
+  math::Vec3<typename P::vel> accel_mps;
 };
 
 // The seed's sensor-to-body matrix for the gyros (columns: FOG_X, FOG_Y, FOG_Z).
@@ -70,6 +89,7 @@ struct CompensationParameters {
   // Position r_k (m) of the accelerometer measuring body axis k (k = x, y, z), and r_k / tau (m/s).
   math::Vec3<typename P::dcm> lever_m[3];
   math::Vec3<typename P::vel> lever_over_tau_mps[3];
+  typename P::time tau_s;  // the sample interval lever_over_tau_mps was computed for
 };
 
 // The seed's unit: no calibration, the seed's axes and accelerometer positions, for step tau.
@@ -90,13 +110,20 @@ template <class P>
   for (int k = 0; k < 3; ++k) {
     p.lever_over_tau_mps[k] = math::scale_as<V>(p.lever_m[k], inv_tau);
   }
+  p.tau_s = tau_s;
   return p;
 }
 
 template <class P>
 class Compensator {
  public:
-  constexpr explicit Compensator(const CompensationParameters<P>& params) : params_(params) {}
+  // The biases per increment, b tau, are formed once here.
+  constexpr explicit Compensator(const CompensationParameters<P>& params)
+      : params_(params),
+        gyro_bias_per_sample_rad_(
+            math::scale_as<typename P::angle>(params.gyro.bias, params.tau_s)),
+        accel_bias_per_sample_mps_(
+            math::scale_as<typename P::vel>(params.accel.bias, params.tau_s)) {}
 
   // Calibrated body-axis rate sample at the reference point. Constant cost.
   constexpr nav::RateSample<P> compensate(const SensorSample<P>& raw) {
@@ -125,9 +152,41 @@ class Compensator {
     return {omega, f};
   }
 
+  // Calibrated body-axis increments at the reference point (file comment). Constant cost. Use one
+  // Compensator for one input form: rate samples or increments.
+  constexpr nav::IncrementSample<P> compensate_increments(const SensorIncrements<P>& raw) {
+    using Ang = typename P::angle;
+    using V = typename P::vel;
+    const math::Vec3<Ang> dtheta = math::mat_vec<Ang>(
+        params_.gyro.sensor_to_body,
+        math::mat_vec<Ang>(params_.gyro.inverse_scale, raw.gyro_rad - gyro_bias_per_sample_rad_));
+    math::Vec3<V> dv = math::mat_vec<V>(
+        params_.accel.sensor_to_body,
+        math::mat_vec<V>(params_.accel.inverse_scale, raw.accel_mps - accel_bias_per_sample_mps_));
+    if (!has_previous_) {
+      dtheta_prev_ = dtheta;
+      has_previous_ = true;
+    }
+    const math::Vec3<Ang> d_dtheta = dtheta - dtheta_prev_;
+    for (int k = 0; k < 3; ++k) {
+      const math::Vec3<V> tangential = math::cross_as<V>(d_dtheta, params_.lever_over_tau_mps[k]);
+      const math::Vec3<V> theta_x_r = math::cross_as<V>(dtheta, params_.lever_over_tau_mps[k]);
+      const math::Vec3<V> centripetal = math::cross_as<V>(dtheta, theta_x_r);
+      const math::Vec3<V> spread = math::cross_as<V>(d_dtheta, tangential);  // d x (d x r/tau)
+      const V spread_term =
+          sins::mul<V>(spread.v[k], lit<typename P::dcm>("0.083333333333333333333333"));
+      dv.v[k] = dv.v[k] - ((tangential.v[k] + centripetal.v[k]) + spread_term);
+    }
+    dtheta_prev_ = dtheta;
+    return {dtheta, dv};
+  }
+
  private:
   CompensationParameters<P> params_;
+  math::Vec3<typename P::angle> gyro_bias_per_sample_rad_;
+  math::Vec3<typename P::vel> accel_bias_per_sample_mps_;
   math::Vec3<typename P::rate> omega_prev_{};
+  math::Vec3<typename P::angle> dtheta_prev_{};
   bool has_previous_ = false;
 };
 
