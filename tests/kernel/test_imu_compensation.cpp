@@ -98,7 +98,7 @@ void check_compensation(double tolerance_rate, double tolerance_accel) {
                                       sins::test::vec_from_host<typename P::accel>(acc_raw)});
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(to_host(out.omega_ib_b_radps.v[k]), omega.v[k], tolerance_rate) << "m=" << m;
-      if (m > 0) {  // from the second sample on, omega_dot is known
+      if (m > 2) {  // from the fourth sample on, omega_dot is known
         EXPECT_NEAR(to_host(out.f_b_mps2.v[k]), f0.v[k], tolerance_accel)
             << "m=" << m << " k=" << k;
       }
@@ -163,7 +163,7 @@ void check_increment_compensation(double tolerance_angle, double tolerance_dv) {
                                        sins::test::vec_from_host<typename P::vel>(acc_raw)});
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(to_host(out.dtheta_b_rad.v[k]), dtheta.v[k], tolerance_angle) << "m=" << m;
-      if (m > 1) {  // from the second increment on, the change of rate is known
+      if (m > 3) {  // from the fourth increment on, the change of rate is known
         const double error = std::abs(to_host(out.dv_b_mps.v[k]) - tau * f0.v[k]);
         worst_dv = std::max(worst_dv, error);
         EXPECT_LT(error, tolerance_dv) << "m=" << m << " k=" << k;

@@ -10,16 +10,17 @@
 //
 // Size effect: the accelerometer that measures body axis k sits at r_k (body axes, from the
 // reference point) and senses the k-th component of f_0 + omega_dot x r_k + omega x (omega x r_k).
-// The compensation removes that component for each axis, with omega_dot from successive samples,
-//   omega_dot x r_k ~ (omega_m - omega_{m-1}) x (r_k / tau),
-// so the lever arms are also stored divided by tau (m/s) and no division happens in the cycle. On
-// the first sample omega_dot is taken as zero.
+// The compensation removes that component for each axis, with omega_dot at t_m from the last four
+// samples (the derivative of the cubic through them, cubic_end_difference),
+//   omega_dot x r_k ~ (11/6 omega_m - 3 omega_m-1 + 3/2 omega_m-2 - 1/3 omega_m-3) x (r_k / tau),
+// so the lever arms are also stored divided by tau (m/s) and no division happens in the cycle.
+// Missing earlier samples are taken equal to the first one (omega_dot = 0 on the first sample).
 //
 // Increment input (Delta theta, Delta v over each interval): the bias becomes b tau per
 // increment, and accelerometer k's increment carries the integral of the lever-arm terms over
-// the interval. With the mean rate Delta theta / tau standing for omega,
+// the interval. With omega the cubic through the last four increments' mean rates,
 //   int omega_dot x r_k dt   = (omega(t_m) - omega(t_m-1)) x r_k
-//                           ~ (Delta theta_m - Delta theta_m-1) x (r_k / tau),
+//     ~ (11/6 Dtheta_m - 3 Dtheta_m-1 + 3/2 Dtheta_m-2 - 1/3 Dtheta_m-3) x (r_k / tau),
 //   int omega x (omega x r_k) dt ~ Delta theta_m x (Delta theta_m x (r_k / tau))
 //                                 + 1/12 d x (d x (r_k / tau)),  d = Delta theta_m - Delta
 //                                 theta_m-1.
@@ -114,6 +115,25 @@ template <class P>
   return p;
 }
 
+// 11/6 x0 - 3 x1 + 3/2 x2 - 1/3 x3 for the newest sample x0 and three before it: tau times the
+// derivative at the newest sample of the cubic through four rate samples (the third-order backward
+// difference), and also the change of rate over the newest interval, tau (omega(t_m) -
+// omega(t_m-1)), for four increments (the cubic through their mean rates). Both are exact for a
+// rate cubic in time. The error is O(tau^4 d4omega/dt4), in phase with the rate for a vibration,
+// so that it does not rectify into a velocity drift; a quadratic fit leaves an O(tau^3
+// d3omega/dt3) error in phase with omega_dot, which does (1.2e-3 m/s in 60 s of 1 deg, 10 Hz
+// coning, against 8.7e-5 m/s with the cubic, the same as without any size effect).
+template <class R, class D, class X>
+[[nodiscard]] constexpr math::Vec3<R> cubic_end_difference(const math::Vec3<X>& x0,
+                                                           const math::Vec3<X>& x1,
+                                                           const math::Vec3<X>& x2,
+                                                           const math::Vec3<X>& x3) {
+  return (math::scale_as<R>(x0, lit<D>("1.833333333333333333333333")) -
+          math::scale_as<R>(x1, lit<D>("3"))) +
+         (math::scale_as<R>(x2, lit<D>("1.5")) -
+          math::scale_as<R>(x3, lit<D>("0.3333333333333333333333333")));
+}
+
 template <class P>
 class Compensator {
  public:
@@ -138,9 +158,12 @@ class Compensator {
         math::mat_vec<A>(params_.accel.inverse_scale, raw.accel_mps2 - params_.accel.bias));
     if (!has_previous_) {
       omega_prev_ = omega;
+      omega_prev2_ = omega;
+      omega_prev3_ = omega;
       has_previous_ = true;
     }
-    const math::Vec3<Rate> d_omega = omega - omega_prev_;
+    const math::Vec3<Rate> d_omega =
+        cubic_end_difference<Rate, typename P::dcm>(omega, omega_prev_, omega_prev2_, omega_prev3_);
     for (int k = 0; k < 3; ++k) {
       // omega_dot x r_k ~ d_omega x (r_k / tau), and omega x (omega x r_k).
       const math::Vec3<A> tangential = math::cross_as<A>(d_omega, params_.lever_over_tau_mps[k]);
@@ -148,6 +171,8 @@ class Compensator {
       const math::Vec3<A> centripetal = math::cross_as<A>(omega, omega_x_r);
       f.v[k] = f.v[k] - (tangential.v[k] + centripetal.v[k]);
     }
+    omega_prev3_ = omega_prev2_;
+    omega_prev2_ = omega_prev_;
     omega_prev_ = omega;
     return {omega, f};
   }
@@ -165,18 +190,26 @@ class Compensator {
         math::mat_vec<V>(params_.accel.inverse_scale, raw.accel_mps - accel_bias_per_sample_mps_));
     if (!has_previous_) {
       dtheta_prev_ = dtheta;
+      dtheta_prev2_ = dtheta;
+      dtheta_prev3_ = dtheta;
       has_previous_ = true;
     }
     const math::Vec3<Ang> d_dtheta = dtheta - dtheta_prev_;
+    const math::Vec3<Ang> d_omega_tau = cubic_end_difference<Ang, typename P::dcm>(
+        dtheta, dtheta_prev_, dtheta_prev2_, dtheta_prev3_);
     for (int k = 0; k < 3; ++k) {
-      const math::Vec3<V> tangential = math::cross_as<V>(d_dtheta, params_.lever_over_tau_mps[k]);
+      const math::Vec3<V> tangential =
+          math::cross_as<V>(d_omega_tau, params_.lever_over_tau_mps[k]);
       const math::Vec3<V> theta_x_r = math::cross_as<V>(dtheta, params_.lever_over_tau_mps[k]);
       const math::Vec3<V> centripetal = math::cross_as<V>(dtheta, theta_x_r);
-      const math::Vec3<V> spread = math::cross_as<V>(d_dtheta, tangential);  // d x (d x r/tau)
+      const math::Vec3<V> d_x_r = math::cross_as<V>(d_dtheta, params_.lever_over_tau_mps[k]);
+      const math::Vec3<V> spread = math::cross_as<V>(d_dtheta, d_x_r);  // d x (d x r/tau)
       const V spread_term =
           sins::mul<V>(spread.v[k], lit<typename P::dcm>("0.083333333333333333333333"));
       dv.v[k] = dv.v[k] - ((tangential.v[k] + centripetal.v[k]) + spread_term);
     }
+    dtheta_prev3_ = dtheta_prev2_;
+    dtheta_prev2_ = dtheta_prev_;
     dtheta_prev_ = dtheta;
     return {dtheta, dv};
   }
@@ -186,7 +219,11 @@ class Compensator {
   math::Vec3<typename P::angle> gyro_bias_per_sample_rad_;
   math::Vec3<typename P::vel> accel_bias_per_sample_mps_;
   math::Vec3<typename P::rate> omega_prev_{};
+  math::Vec3<typename P::rate> omega_prev2_{};
+  math::Vec3<typename P::rate> omega_prev3_{};
   math::Vec3<typename P::angle> dtheta_prev_{};
+  math::Vec3<typename P::angle> dtheta_prev2_{};
+  math::Vec3<typename P::angle> dtheta_prev3_{};
   bool has_previous_ = false;
 };
 
