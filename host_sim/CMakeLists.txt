@@ -1,10 +1,22 @@
 # Host-side tools. They run on the desktop and may use the C++ standard library, MPFR and Eigen.
+find_package(Eigen3 3.4 CONFIG REQUIRED)
 find_path(SINS_MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_library(SINS_MPFR_LIBRARY mpfr REQUIRED)
 find_library(SINS_GMP_LIBRARY gmp REQUIRED)
 add_library(sins_mpfr INTERFACE)
 target_include_directories(sins_mpfr INTERFACE ${SINS_MPFR_INCLUDE_DIR})
 target_link_libraries(sins_mpfr INTERFACE ${SINS_MPFR_LIBRARY} ${SINS_GMP_LIBRARY})
+
+# Value types shared by the simulator's parts.
+add_library(sins_sim_common INTERFACE)
+target_include_directories(sins_sim_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(sins_sim_common INTERFACE Eigen3::Eigen)
+target_compile_options(sins_sim_common INTERFACE -ffp-contract=off)
+
+add_subdirectory(trajectory)  # analytic carrier motion and the inverse problem
+add_subdirectory(sensor)      # sensor error models and the IMU frame stream
+add_subdirectory(reference)   # independent reference mechanization (tests only)
+add_subdirectory(scenario)    # TOML scenario files
 
 # MPFR accuracy harness and the case registry shared by the tests and sins_math_accuracy.
 add_library(sins_accuracy STATIC

@@ -1,0 +1,4 @@
+add_subdirectory(trajectory)
+add_subdirectory(sensor)
+add_subdirectory(reference)
+add_subdirectory(scenario)
