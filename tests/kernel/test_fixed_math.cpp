@@ -141,6 +141,46 @@ TEST(FixedMathSqrt, SpecialValuesAndFlags) {
   EXPECT_EQ(sm::sqrt(Q31_32::max()).raw(), 0xB504F333F9DELL);
 }
 
+// hypot(x, y) = sqrt(x^2 + y^2) within 1 LSB for every magnitude, checked exactly in integers:
+// (H - 1)^2 <= X^2 + Y^2 <= (H + 1)^2 for the raw values X, Y, H. The plain sqrt(x*x + y*y)
+// fails this for small arguments (the squares lose their low bits). Beyond the format: saturation.
+TEST(FixedMathHypot, WithinOneLsbDownToTheSmallestArguments) {
+  std::mt19937_64 rng(7);
+  __extension__ using U = unsigned __int128;
+  int plain_failures = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const int magnitude_bits = 1 + static_cast<int>(rng() % 62U);  // raw values up to 2^62
+    const auto draw = [&] {
+      const auto v = static_cast<std::int64_t>(rng() >> (64 - magnitude_bits));
+      return (rng() & 1U) != 0U ? -v : v;
+    };
+    const Q3_60 x = Q3_60::from_raw(draw());
+    const Q3_60 y = Q3_60::from_raw(draw() >> (rng() % 20U));
+    const Q3_60 h = sins::math::hypot(x, y);
+    const auto ax = static_cast<U>(x.raw() < 0 ? -x.raw() : x.raw());
+    const auto ay = static_cast<U>(y.raw() < 0 ? -y.raw() : y.raw());
+    // The value sqrt(X^2 + Y^2) in raw units, compared through squares (2^-120 scale).
+    const U sum = ax * ax + ay * ay;
+    const auto hr = static_cast<U>(h.raw());
+    ASSERT_GE(h.raw(), 0);
+    ASSERT_LE(hr > 0 ? (hr - 1) * (hr - 1) : 0, sum) << x.raw() << " " << y.raw();
+    ASSERT_GE((hr + 1) * (hr + 1), sum) << x.raw() << " " << y.raw();
+    const Q3_60 plain = sins::math::sqrt(x * x + y * y);
+    const auto pr = static_cast<U>(plain.raw());
+    plain_failures += ((pr + 1) * (pr + 1) < sum || (pr > 0 && (pr - 1) * (pr - 1) > sum)) ? 1 : 0;
+  }
+  EXPECT_GT(plain_failures, 1000);  // the case the scaling exists for
+  EXPECT_EQ(sins::math::hypot(Q3_60{}, Q3_60{}).raw(), 0);
+  EXPECT_EQ(sins::math::hypot(Q3_60::from_int(3), Q3_60::from_int(4)), Q3_60::from_int(5));
+  EXPECT_EQ(sins::math::hypot(Q3_60::from_raw(-3), Q3_60::from_raw(4)).raw(), 5);
+  sins::clear_fixed_status();
+  EXPECT_EQ(sins::math::hypot(Q3_60::from_int(6), Q3_60::from_int(-6)), Q3_60::max());
+  EXPECT_TRUE(sins::fixed_status_raised(sins::FixedStatus::overflow));
+  sins::clear_fixed_status();
+  EXPECT_EQ(sins::math::hypot(Q3_60::max(), Q3_60{}), Q3_60::max());
+  EXPECT_EQ(sins::fixed_status(), 0U);
+}
+
 TEST(FixedMathRsqrt, SpecialValuesAndFlags) {
   sins::clear_fixed_status();
   EXPECT_EQ(sm::rsqrt(Q3_60::from_int(1)), Q3_60::from_int(1));

@@ -695,12 +695,49 @@ template <class W, FixedPoint T>
   return from_q63_unit<T>(alternating_series_q63<W, kN>(kCoscCoefficient, clamped_x_sq_q61(x_sq)));
 }
 
+template <class W, FixedPoint T>
+[[nodiscard]] constexpr T hypot_impl(T x, T y) {
+  using S = typename T::storage_type;
+  u64 ax = static_cast<u64>(sins::detail::magnitude(x.raw()));
+  u64 ay = static_cast<u64>(sins::detail::magnitude(y.raw()));
+  if ((ax | ay) == 0U) {
+    return T{};
+  }
+  // isqrt_nearest takes n <= 2^126.
+  const bool halve = ((ax | ay) >> 62U) != 0U;
+  if (halve) {  // floor, so that hypot(max, 0) stays max
+    ax >>= 1U;
+    ay >>= 1U;
+  }
+  const Wide n = add(mul_full<W>(ax, ax), mul_full<W>(ay, ay));
+  const u64 root = isqrt_nearest<W>(n);
+  const u64 h = halve ? root << 1U : root;  // root < 2^63 after halving
+  constexpr u64 kMax = static_cast<u64>(std::numeric_limits<S>::max());
+  const bool overflow = h > kMax;
+  sins::detail::record_fixed_status(overflow, FixedStatus::overflow);
+  if constexpr (T::overflow_policy::saturates) {
+    return from_magnitude<T>(overflow ? kMax : h, false);
+  } else {
+    return from_magnitude<T>(h, false);
+  }
+}
+
 }  // namespace fixed_detail
 
 // sqrt(x), correctly rounded to nearest. x < 0: FixedStatus::invalid, result 0.
 template <FixedPoint T>
 [[nodiscard]] constexpr T sqrt(T x) {
   return fixed_detail::sqrt_impl<sins::detail::DefaultU128>(x);
+}
+
+// sqrt(x^2 + y^2), correctly rounded to nearest, for every argument: the exact sum of the squared
+// raw values (128 bits) and its nearest integer square root, so that small arguments keep their
+// relative precision (sqrt(x * x + y * y) in Q3.60 loses it: x = 1e-7 keeps 36 significant bits,
+// its rounded square only 20). Arguments with a magnitude of 2^62.5 raw or more are halved first
+// (the result then within 1 LSB). A result beyond the format follows the overflow policy.
+template <FixedPoint T>
+[[nodiscard]] constexpr T hypot(T x, T y) {
+  return fixed_detail::hypot_impl<sins::detail::DefaultU128>(x, y);
 }
 
 // 1/sqrt(x), correctly rounded to nearest. Domain and out-of-range results: see the file comment.

@@ -383,6 +383,16 @@ namespace detail {
   return detail::sqrt_soft(x);
 }
 
+// sqrt(x^2 + y^2) as (x x + y y) then the correctly rounded sqrt. The floating exponent keeps the
+// relative precision of small arguments; no scaling is done (arguments beyond 1e150 for double
+// or 1e18 for float overflow the squares).
+[[nodiscard]] constexpr float hypot(float x, float y) {
+  return sqrt(x * x + y * y);
+}
+[[nodiscard]] constexpr double hypot(double x, double y) {
+  return sqrt(x * x + y * y);
+}
+
 // rsqrt(x) = 1/sqrt(x): two correctly rounded operations. Each adds ≤ 2^-p relative error, so the
 // result is within 2^(1-p) relative, ≤ 2 ulp (measured max 1.49 ulp).
 // rsqrt(±0) = ±inf, rsqrt(+inf) = +0, rsqrt(x < 0) = rsqrt(NaN) = canonical NaN.

@@ -133,7 +133,7 @@ template <class P>
   using V = typename P::vel;
   const auto& c = s.c_ne.m;
   NavOutputs<P> out{};
-  const D horizontal = math::sqrt(c[0][2] * c[0][2] + c[1][2] * c[1][2]);  // cos(lat)
+  const D horizontal = math::hypot(c[0][2], c[1][2]);  // cos(lat), precise near the poles
   out.lat_rad = math::atan2(scalar_cast<A>(c[2][2]), scalar_cast<A>(horizontal));
   out.lon_rad = math::atan2(scalar_cast<A>(c[1][2]), scalar_cast<A>(c[0][2]));
   out.wander_rad = math::atan2(scalar_cast<A>(c[2][0]), scalar_cast<A>(c[2][1]));
@@ -155,8 +155,7 @@ template <class P>
   const D g21 = b[2][1];
   const D g22 = b[2][2];
   out.heading_rad = math::atan2(scalar_cast<A>(g00), scalar_cast<A>(g10));
-  out.pitch_rad =
-      math::atan2(scalar_cast<A>(g20), scalar_cast<A>(math::sqrt(g00 * g00 + g10 * g10)));
+  out.pitch_rad = math::atan2(scalar_cast<A>(g20), scalar_cast<A>(math::hypot(g00, g10)));
   out.roll_rad = math::atan2(scalar_cast<A>(-g22), scalar_cast<A>(g21));
   return out;
 }
