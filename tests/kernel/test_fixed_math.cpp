@@ -177,7 +177,8 @@ TEST(FixedMathHypot, WithinOneLsbDownToTheSmallestArguments) {
   EXPECT_EQ(sins::math::hypot(Q3_60::from_int(6), Q3_60::from_int(-6)), Q3_60::max());
   EXPECT_TRUE(sins::fixed_status_raised(sins::FixedStatus::overflow));
   sins::clear_fixed_status();
-  EXPECT_EQ(sins::math::hypot(Q3_60::max(), Q3_60{}), Q3_60::max());
+  // The largest arguments are halved before squaring: within 1 LSB, and no false overflow.
+  EXPECT_LE(Q3_60::max().raw() - sins::math::hypot(Q3_60::max(), Q3_60{}).raw(), 1);
   EXPECT_EQ(sins::fixed_status(), 0U);
 }
 
