@@ -12,6 +12,7 @@
 
 #include "sins/math/common.hpp"
 #include "sins/math/mat3.hpp"
+#include "sins/math/rotation.hpp"
 #include "sins/math/vec3.hpp"
 #include "sins/scalar/fixed.hpp"
 #include "sins/scalar/traits.hpp"
@@ -614,6 +615,46 @@ TYPED_TEST(LinalgTest, OrthonormalizeStepDoesNotChangeRotationError) {
     EXPECT_LE(max_abs_diff(c, rotated), this->tol(8.0)) << "sample " << n;
     EXPECT_GT(max_abs_diff(c, r), 5e-4) << "sample " << n;
   }
+}
+
+}  // namespace
+
+// The horizontal small rotation (no third component, used for the transport rate) gives the bits
+// of the general one with a zero third component, for floating and fixed point.
+namespace {
+
+template <class D>
+void check_horizontal_rotation_matches_general() {
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL;
+  const auto uniform = [&state] {  // in [-1e-4, 1e-4]
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5) * 2e-4;
+  };
+  for (int i = 0; i < 1000; ++i) {
+    D x{};
+    D y{};
+    if constexpr (std::is_floating_point_v<D>) {
+      x = static_cast<D>(uniform());
+      y = static_cast<D>(uniform());
+    } else {
+      x = sins::from_double<D>(uniform());
+      y = sins::from_double<D>(uniform());
+    }
+    const sins::math::Mat3<D> general =
+        sins::math::small_rotation_matrix<D>(sins::math::Vec3<D>{{x, y, D{}}});
+    const sins::math::Mat3<D> horizontal = sins::math::small_horizontal_rotation_matrix<D>(x, y);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(general.m[r][c] == horizontal.m[r][c]) << i << " " << r << " " << c;
+      }
+    }
+  }
+}
+
+TEST(Rotation, HorizontalSmallRotationMatchesTheGeneralOne) {
+  check_horizontal_rotation_matches_general<double>();
+  check_horizontal_rotation_matches_general<float>();
+  check_horizontal_rotation_matches_general<sins::Fixed<std::int64_t, 60>>();
 }
 
 }  // namespace

@@ -72,4 +72,24 @@ template <class D, class A>
   return detail::rodrigues(t, a, b);
 }
 
+// small_rotation_matrix for a rotation vector with no third component, (x, y, 0): the transport
+// rate of the wander-azimuth frame has none (seed eq. 7). The same matrix without the products
+// of the zero component:
+//   [[1 - b y^2, b x y, a y], [b x y, 1 - b x^2, -a x], [-a y, a x, 1 - b (x^2 + y^2)]].
+template <class D, class A>
+[[nodiscard]] constexpr Mat3<D> small_horizontal_rotation_matrix(A phi_x_rad, A phi_y_rad) {
+  const D x = scalar_cast<D>(phi_x_rad);
+  const D y = scalar_cast<D>(phi_y_rad);
+  const D xx = x * x;
+  const D yy = y * y;
+  const D phi_sq = xx + yy;
+  const D a = lit<D>("1") - phi_sq * lit<D>("0.1666666666666666666666666666666666667");
+  const D b = lit<D>("0.5") - phi_sq * lit<D>("0.04166666666666666666666666666666666667");
+  const D one = lit<D>("1");
+  const D bxy = b * (x * y);
+  const D ax = a * x;
+  const D ay = a * y;
+  return {{{one - b * yy, bxy, ay}, {bxy, one - b * xx, -ax}, {-ay, ax, one - b * phi_sq}}};
+}
+
 }  // namespace sins::math

@@ -170,9 +170,13 @@ class Navigator {
     state_.v_n_mps = (state_.v_n_mps + dv_bn) + dv_gc;
 
     // C_NE,m = C_NE,m-1 exp(phi_EN^), phi_EN = 1/2 (3 omega_EN,m-1 - omega_EN,m-2) tau  (eq. 11)
-    const math::Vec3<Ang> phi_en =
-        math::scale_as<Ang>(adams2(now.omega_en_n, adams_.omega_en_n_prev2), half_tau_s_);
-    state_.c_ne = state_.c_ne * math::small_rotation_matrix<D>(phi_en);
+    // (omega_EN has no vertical component, so neither has phi_EN.)
+    using Rate = typename P::rate;
+    const auto adams_en = [&](int i) {
+      const Rate x = now.omega_en_n.v[i];
+      return sins::mul<Ang>(((x + x) + x) - adams_.omega_en_n_prev2.v[i], half_tau_s_);
+    };
+    state_.c_ne = state_.c_ne * math::small_horizontal_rotation_matrix<D>(adams_en(0), adams_en(1));
 
     // H_m = H_m-1 + 1/2 (V_U,m-1 + V_U,m) tau                            (seed eq. 15)
     if (mode_ == VerticalMode::fixed) {
