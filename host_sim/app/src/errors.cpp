@@ -16,7 +16,12 @@ constexpr double kSemiMajorAxisM = 6378137.0;
 constexpr double kFlattening = 1.0 / 298.257223563;
 constexpr double kE2 = kFlattening * (2.0 - kFlattening);
 
-// Columns: East, North, Up at (lat, lon), in ECEF.
+double wrap_pi(double angle_rad) {
+  return std::remainder(angle_rad, 2.0 * std::numbers::pi);
+}
+
+}  // namespace
+
 Eigen::Matrix3d enu_axes(double lat_rad, double lon_rad) {
   const double sl = std::sin(lat_rad);
   const double cl = std::cos(lat_rad);
@@ -26,12 +31,6 @@ Eigen::Matrix3d enu_axes(double lat_rad, double lon_rad) {
   c_ge << -so, -sl * co, cl * co, co, -sl * so, cl * so, 0.0, cl, sl;
   return c_ge;
 }
-
-double wrap_pi(double angle_rad) {
-  return std::remainder(angle_rad, 2.0 * std::numbers::pi);
-}
-
-}  // namespace
 
 Eigen::Vector3d geodetic_to_ecef(double lat_rad, double lon_rad, double height_m) {
   const double sl = std::sin(lat_rad);

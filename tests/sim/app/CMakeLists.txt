@@ -8,3 +8,5 @@ sins_add_gtest(sim_sins_tool_tests
 find_package(nlohmann_json CONFIG REQUIRED)
 target_link_libraries(sim_sins_tool_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_sins_tool_tests PRIVATE SINS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(sim_kernel_on_trajectories_tests
+  PRIVATE SINS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

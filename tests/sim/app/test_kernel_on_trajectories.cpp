@@ -4,6 +4,7 @@
 // a cross-check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -12,6 +13,7 @@
 #include "sins_sim/app/errors.hpp"
 #include "sins_sim/app/nav_driver.hpp"
 #include "sins_sim/reference_mechanization.hpp"
+#include "sins_sim/scenario.hpp"
 #include "sins_sim/trajectory.hpp"
 
 namespace {
@@ -270,6 +272,63 @@ TEST(KernelOnTrajectories, ReferenceMechanizationCrossCheck) {
     EXPECT_LT(ref.horizontal_m, 1e-3) << f.name;
     EXPECT_LT(kernel.horizontal_m, 1e-1) << f.name;
     EXPECT_LE(ref.attitude_rad, kernel.attitude_rad * 1.5 + 1e-10) << f.name;
+  }
+}
+
+// The same cross-check on the trajectory of every example scenario (its first two minutes,
+// perfect sensors): the reference mechanization stays at the simulator's accuracy, so that it can
+// stand for truth, and the kernel is within its scheme's error.
+TEST(KernelOnTrajectories, ReferenceCrossCheckOnEveryExampleScenario) {
+  for (const char* name : {"sar_flight", "stationary_lab", "coning", "polar_crossing"}) {
+    const sins::sim::Scenario s =
+        sins::sim::load_scenario(std::string(SINS_EXAMPLES_DIR) + "/" + name + ".toml");
+    const Trajectory trajectory(s.start, s.motions, s.duration_s);
+    const double duration = std::min(s.duration_s, 120.0);
+    sins::sim::ReferenceMechanization reference(trajectory.truth(0.0), 1.0 / s.rate_hz);
+    reference.prime_rates(trajectory.signals(0.0));
+    NavDriverConfig config;
+    config.scheme = sins::sim::NavScheme::compensated;
+    config.height = sins::sim::HeightMode::damped;
+    config.rate_hz = s.rate_hz;
+    NavDriver kernel(config, trajectory.truth(0.0));
+    Errors ref;
+    Errors nav;
+    Errors nav_against_reference;
+    const auto n = static_cast<long>(std::llround(duration * s.rate_hz));
+    for (long m = 1; m <= n; ++m) {
+      const double t = static_cast<double>(m) / s.rate_hz;
+      const sins::sim::BodySignals signals = trajectory.signals(t);
+      reference.step_rates(signals);
+      kernel.set_external_height(trajectory.truth(t).height_m);
+      kernel.step_exact(signals);
+      if (m % 100 == 0) {
+        const sins::sim::TruthState truth = trajectory.truth(t);
+        const sins::sim::TruthState r = reference.as_truth();
+        sins::sim::app::NavRecord rec;
+        rec.t_s = t;
+        rec.lat_rad = r.lat_rad;
+        rec.lon_rad = r.lon_rad;
+        rec.height_m = r.height_m;
+        rec.heading_rad = r.heading_rad;
+        rec.pitch_rad = r.pitch_rad;
+        rec.roll_rad = r.roll_rad;
+        rec.c_be = r.c_be;
+        rec.v_e_mps = sins::sim::app::enu_axes(r.lat_rad, r.lon_rad) * r.v_enu_mps;
+        fold(ref, sins::sim::app::compare(rec, truth));
+        const sins::sim::app::NavRecord k = kernel.record(t);
+        fold(nav, sins::sim::app::compare(k, truth));
+        fold(nav_against_reference, sins::sim::app::compare(k, r));
+      }
+    }
+    std::printf(
+        "[ figures  ] %-15s %3.0f s: reference %.3e m %.3e rad; kernel (compensated f64) "
+        "against truth %.3e m %.3e rad, against the reference %.3e m %.3e rad\n",
+        name, duration, ref.horizontal_m, ref.attitude_rad, nav.horizontal_m, nav.attitude_rad,
+        nav_against_reference.horizontal_m, nav_against_reference.attitude_rad);
+    EXPECT_LT(ref.horizontal_m, 1e-4) << name;
+    EXPECT_LT(ref.attitude_rad, 1e-8) << name;  // coning: 1.7e-9 rad, the others below 1e-13
+    EXPECT_LT(nav.horizontal_m, 1e-2) << name;
+    EXPECT_LT(nav_against_reference.horizontal_m, 1e-2) << name;
   }
 }
 

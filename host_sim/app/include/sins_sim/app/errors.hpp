@@ -30,6 +30,9 @@ struct ErrorSample {
   double attitude_rad = 0.0;
 };
 
+// C_GE at (lat, lon): its columns are East, North and Up in ECEF.
+[[nodiscard]] Eigen::Matrix3d enu_axes(double lat_rad, double lon_rad);
+
 // ECEF position of a geodetic point on WGS-84 (m).
 [[nodiscard]] Eigen::Vector3d geodetic_to_ecef(double lat_rad, double lon_rad, double height_m);
 
