@@ -234,6 +234,22 @@ TEST(KernelOnTrajectories, Q64DoesNotLoseToF64) {
   }
 }
 
+// The reference mechanization's state as a navigation record, to compare it like the kernel's.
+sins::sim::app::NavRecord as_record(const sins::sim::TruthState& r, double t_s) {
+  sins::sim::app::NavRecord rec;
+  rec.t_s = t_s;
+  rec.lat_rad = r.lat_rad;
+  rec.lon_rad = r.lon_rad;
+  rec.height_m = r.height_m;
+  rec.v_enu_mps = r.v_enu_mps;
+  rec.heading_rad = r.heading_rad;
+  rec.pitch_rad = r.pitch_rad;
+  rec.roll_rad = r.roll_rad;
+  rec.c_be = r.c_be;
+  rec.v_e_mps = sins::sim::app::enu_axes(r.lat_rad, r.lon_rad) * r.v_enu_mps;
+  return rec;
+}
+
 // The reference mechanization (host_sim/reference, no kernel code) and the kernel on the same
 // exact signals: both close to truth, the reference (higher order) closer.
 TEST(KernelOnTrajectories, ReferenceMechanizationCrossCheck) {
@@ -248,18 +264,7 @@ TEST(KernelOnTrajectories, ReferenceMechanizationCrossCheck) {
       const double t = static_cast<double>(m) / rate_hz;
       reference.step_rates(trajectory.signals(t));
       if (m % 100 == 0) {
-        const sins::sim::TruthState r = reference.as_truth();
-        sins::sim::app::NavRecord rec;
-        rec.t_s = t;
-        rec.lat_rad = r.lat_rad;
-        rec.lon_rad = r.lon_rad;
-        rec.height_m = r.height_m;
-        rec.v_enu_mps = r.v_enu_mps;
-        rec.heading_rad = r.heading_rad;
-        rec.pitch_rad = r.pitch_rad;
-        rec.roll_rad = r.roll_rad;
-        rec.c_be = r.c_be;
-        fold(ref, sins::sim::app::compare(rec, trajectory.truth(t)));
+        fold(ref, sins::sim::app::compare(as_record(reference.as_truth(), t), trajectory.truth(t)));
       }
     }
     const Errors kernel = fly_kernel(trajectory, f.duration_s, rate_hz, sins::sim::NavScheme::seed,
@@ -304,17 +309,7 @@ TEST(KernelOnTrajectories, ReferenceCrossCheckOnEveryExampleScenario) {
       if (m % 100 == 0) {
         const sins::sim::TruthState truth = trajectory.truth(t);
         const sins::sim::TruthState r = reference.as_truth();
-        sins::sim::app::NavRecord rec;
-        rec.t_s = t;
-        rec.lat_rad = r.lat_rad;
-        rec.lon_rad = r.lon_rad;
-        rec.height_m = r.height_m;
-        rec.heading_rad = r.heading_rad;
-        rec.pitch_rad = r.pitch_rad;
-        rec.roll_rad = r.roll_rad;
-        rec.c_be = r.c_be;
-        rec.v_e_mps = sins::sim::app::enu_axes(r.lat_rad, r.lon_rad) * r.v_enu_mps;
-        fold(ref, sins::sim::app::compare(rec, truth));
+        fold(ref, sins::sim::app::compare(as_record(r, t), truth));
         const sins::sim::app::NavRecord k = kernel.record(t);
         fold(nav, sins::sim::app::compare(k, truth));
         fold(nav_against_reference, sins::sim::app::compare(k, r));
