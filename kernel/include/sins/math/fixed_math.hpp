@@ -733,7 +733,7 @@ template <FixedPoint T>
 // sqrt(x^2 + y^2), correctly rounded to nearest, for every argument: the exact sum of the squared
 // raw values (128 bits) and its nearest integer square root, so that small arguments keep their
 // relative precision (sqrt(x * x + y * y) in Q3.60 loses it: x = 1e-7 keeps 36 significant bits,
-// its rounded square only 20). Arguments with a magnitude of 2^62.5 raw or more are halved first
+// its rounded square only 20). Arguments with a magnitude of 2^62 raw or more are halved first
 // (the result then within 1 LSB). A result beyond the format follows the overflow policy.
 template <FixedPoint T>
 [[nodiscard]] constexpr T hypot(T x, T y) {
