@@ -165,11 +165,12 @@ class Compensator {
     const math::Vec3<Rate> d_omega =
         cubic_end_difference<Rate, typename P::dcm>(omega, omega_prev_, omega_prev2_, omega_prev3_);
     for (int k = 0; k < 3; ++k) {
-      // omega_dot x r_k ~ d_omega x (r_k / tau), and omega x (omega x r_k).
-      const math::Vec3<A> tangential = math::cross_as<A>(d_omega, params_.lever_over_tau_mps[k]);
+      // omega_dot x r_k ~ d_omega x (r_k / tau), and omega x (omega x r_k); only component k of
+      // the outer products is sensed by accelerometer k.
+      const A tangential = math::cross_component_as<A>(d_omega, params_.lever_over_tau_mps[k], k);
       const math::Vec3<V> omega_x_r = math::cross_as<V>(omega, params_.lever_m[k]);
-      const math::Vec3<A> centripetal = math::cross_as<A>(omega, omega_x_r);
-      f.v[k] = f.v[k] - (tangential.v[k] + centripetal.v[k]);
+      const A centripetal = math::cross_component_as<A>(omega, omega_x_r, k);
+      f.v[k] = f.v[k] - (tangential + centripetal);
     }
     omega_prev3_ = omega_prev2_;
     omega_prev2_ = omega_prev_;
@@ -198,15 +199,16 @@ class Compensator {
     const math::Vec3<Ang> d_omega_tau = cubic_end_difference<Ang, typename P::dcm>(
         dtheta, dtheta_prev_, dtheta_prev2_, dtheta_prev3_);
     for (int k = 0; k < 3; ++k) {
-      const math::Vec3<V> tangential =
-          math::cross_as<V>(d_omega_tau, params_.lever_over_tau_mps[k]);
-      const math::Vec3<V> theta_x_r = math::cross_as<V>(dtheta, params_.lever_over_tau_mps[k]);
-      const math::Vec3<V> centripetal = math::cross_as<V>(dtheta, theta_x_r);
-      const math::Vec3<V> d_x_r = math::cross_as<V>(d_dtheta, params_.lever_over_tau_mps[k]);
-      const math::Vec3<V> spread = math::cross_as<V>(d_dtheta, d_x_r);  // d x (d x r/tau)
+      // Only component k of the outer products is sensed by accelerometer k.
+      const math::Vec3<V>& r_over_tau = params_.lever_over_tau_mps[k];
+      const V tangential = math::cross_component_as<V>(d_omega_tau, r_over_tau, k);
+      const math::Vec3<V> theta_x_r = math::cross_as<V>(dtheta, r_over_tau);
+      const V centripetal = math::cross_component_as<V>(dtheta, theta_x_r, k);
+      const math::Vec3<V> d_x_r = math::cross_as<V>(d_dtheta, r_over_tau);
+      const V spread = math::cross_component_as<V>(d_dtheta, d_x_r, k);  // d x (d x r/tau)
       const V spread_term =
-          sins::mul<V>(spread.v[k], lit<typename P::dcm>("0.083333333333333333333333"));
-      dv.v[k] = dv.v[k] - ((tangential.v[k] + centripetal.v[k]) + spread_term);
+          sins::mul<V>(spread, lit<typename P::dcm>("0.083333333333333333333333"));
+      dv.v[k] = dv.v[k] - ((tangential + centripetal) + spread_term);
     }
     dtheta_prev3_ = dtheta_prev2_;
     dtheta_prev2_ = dtheta_prev_;
