@@ -35,6 +35,19 @@ TEST(ImuAxes, SeedMappingSendsEachSensorAxisWhereTheSeedSays) {
   EXPECT_EQ(det(a), -1.0);
 }
 
+// The test motion: body rate omega(t) = w0 + w1 t (constant angular acceleration w1), specific
+// force f0 at the reference point, the seed's axes and accelerometer positions.
+struct LinearRateMotion {
+  Mat3<double> gyro_to_body = sins::imu::seed_gyro_to_body<double>();
+  Mat3<double> acc_to_body = sins::imu::seed_accel_to_body<double>();
+  Vec3<double> r[3] = {sins::imu::SeedAccelerometerPositions<double>::body_x,
+                       sins::imu::SeedAccelerometerPositions<double>::body_y,
+                       sins::imu::SeedAccelerometerPositions<double>::body_z};
+  Vec3<double> w0{{0.5, -1.0, 2.0}};
+  Vec3<double> w1{{20.0, 10.0, -30.0}};  // rad/s^2
+  Vec3<double> f0{{1.0, 9.8, -0.5}};
+};
+
 // Truth: body rate omega(t) = w0 + w1 t (constant angular acceleration), specific force f0 at the
 // reference point. Each accelerometer senses its component at its own position; the sensor model
 // adds scale/misalignment and bias. The compensator must return omega and f0.
@@ -72,14 +85,13 @@ void check_compensation(double tolerance_rate, double tolerance_accel) {
   params.accel.bias = sins::test::vec_from_host<typename P::accel>(b_acc);
   sins::imu::Compensator<P> comp(params);
 
-  const Mat3<double> gyro_to_body = sins::imu::seed_gyro_to_body<double>();
-  const Mat3<double> acc_to_body = sins::imu::seed_accel_to_body<double>();
-  const Vec3<double> r[3] = {sins::imu::SeedAccelerometerPositions<double>::body_x,
-                             sins::imu::SeedAccelerometerPositions<double>::body_y,
-                             sins::imu::SeedAccelerometerPositions<double>::body_z};
-  const Vec3<double> w0{{0.5, -1.0, 2.0}};
-  const Vec3<double> w1{{20.0, 10.0, -30.0}};  // rad/s^2
-  const Vec3<double> f0{{1.0, 9.8, -0.5}};
+  const LinearRateMotion motion;
+  const Mat3<double>& gyro_to_body = motion.gyro_to_body;
+  const Mat3<double>& acc_to_body = motion.acc_to_body;
+  const auto& r = motion.r;
+  const Vec3<double>& w0 = motion.w0;
+  const Vec3<double>& w1 = motion.w1;
+  const Vec3<double>& f0 = motion.f0;
   for (int m = 0; m < 50; ++m) {
     const double t = m * tau;
     const Vec3<double> omega = w0 + t * w1;
@@ -131,14 +143,13 @@ void check_increment_compensation(double tolerance_angle, double tolerance_dv) {
   params.gyro.bias = sins::test::vec_from_host<typename P::rate>(b_gyro);
   params.accel.bias = sins::test::vec_from_host<typename P::accel>(b_acc);
   sins::imu::Compensator<P> comp(params);
-  const Mat3<double> gyro_to_body = sins::imu::seed_gyro_to_body<double>();
-  const Mat3<double> acc_to_body = sins::imu::seed_accel_to_body<double>();
-  const Vec3<double> r[3] = {sins::imu::SeedAccelerometerPositions<double>::body_x,
-                             sins::imu::SeedAccelerometerPositions<double>::body_y,
-                             sins::imu::SeedAccelerometerPositions<double>::body_z};
-  const Vec3<double> w0{{0.5, -1.0, 2.0}};
-  const Vec3<double> w1{{20.0, 10.0, -30.0}};  // rad/s^2
-  const Vec3<double> f0{{1.0, 9.8, -0.5}};
+  const LinearRateMotion motion;
+  const Mat3<double>& gyro_to_body = motion.gyro_to_body;
+  const Mat3<double>& acc_to_body = motion.acc_to_body;
+  const auto& r = motion.r;
+  const Vec3<double>& w0 = motion.w0;
+  const Vec3<double>& w1 = motion.w1;
+  const Vec3<double>& f0 = motion.f0;
   const auto omega_at = [&](double t) { return w0 + t * w1; };
   const auto centripetal = [&](double t, const Vec3<double>& rk) {
     const Vec3<double> w = omega_at(t);
