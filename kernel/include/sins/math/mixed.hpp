@@ -20,7 +20,8 @@ template <class R, class A, class B>
 }
 
 // Component i of a x b in R, for when only one component is needed: (a_j b_k - a_k b_j) with
-// j = i + 1, k = i + 2 (mod 3), the products rounded as sins::difference_of_products does.
+// j = i + 1, k = i + 2 (mod 3), the same bits as component i of cross_as (which spells its three
+// components out, so that they need no index arithmetic).
 template <class R, class A, class B>
 [[nodiscard]] constexpr R cross_component_as(const Vec3<A>& a, const Vec3<B>& b, int i) {
   const int j = (i + 1) % 3;
@@ -31,8 +32,9 @@ template <class R, class A, class B>
 // a x b in R, same component formulas as cross() in vec3.hpp.
 template <class R, class A, class B>
 [[nodiscard]] constexpr Vec3<R> cross_as(const Vec3<A>& a, const Vec3<B>& b) {
-  return {{cross_component_as<R>(a, b, 0), cross_component_as<R>(a, b, 1),
-           cross_component_as<R>(a, b, 2)}};
+  return {{sins::difference_of_products<R>(a.v[1], b.v[2], a.v[2], b.v[1]),
+           sins::difference_of_products<R>(a.v[2], b.v[0], a.v[0], b.v[2]),
+           sins::difference_of_products<R>(a.v[0], b.v[1], a.v[1], b.v[0])}};
 }
 
 // M * v in R: r_i = (M_i0*v0 + M_i1*v1) + M_i2*v2.
