@@ -318,6 +318,54 @@ TEST_F(FixedTest, DotProductsRoundTheExactSumOnceOnBothPaths) {
   }
   EXPECT_GT(compared_with_reference, 1'000'000);
 }
+// The dot product's wrapped-sum form (4 <= shift <= n - 2) against the halved form, which carries
+// the exact sum: the same result and the same status on both storage widths and every shift,
+// including products at the limits where the sum wraps.
+template <class SR, class I, class W>
+void expect_wrapped_sum_matches_halved_sum(std::uint64_t seed) {
+  constexpr int n = static_cast<int>(sizeof(SR) * 8U);
+  std::mt19937_64 rng(seed);
+  const auto operand = [&]() {
+    switch (rng() % 8U) {
+      case 0:
+        return std::numeric_limits<SR>::min();
+      case 1:
+        return std::numeric_limits<SR>::max();
+      default: {
+        const auto bits = static_cast<unsigned>(1U + rng() % static_cast<unsigned>(n - 1));
+        const auto mag = static_cast<SR>(rng() >> (64U - bits));
+        return (rng() & 1U) != 0U ? static_cast<SR>(-mag) : mag;
+      }
+    }
+  };
+  int overflows = 0;
+  for (int i = 0; i < 1'000'000; ++i) {
+    I p[3];
+    for (auto& x : p) {
+      x = static_cast<I>(static_cast<I>(operand()) * static_cast<I>(operand()));
+    }
+    const auto shift =
+        static_cast<unsigned>(4 + static_cast<int>(rng() % static_cast<unsigned>(n - 5)));
+    sins::clear_fixed_status();
+    const SR halved =
+        sins::detail::round_sum_of_products<SR, sins::saturate, I, W>(p[0], p[1], p[2], shift);
+    const std::uint32_t halved_status = sins::fixed_status();
+    sins::clear_fixed_status();
+    const SR wrapped = sins::detail::round_wrapped_sum_of_products<SR, sins::saturate, I, W>(
+        p[0], p[1], p[2], shift);
+    ASSERT_EQ(wrapped, halved) << "i=" << i << " shift=" << shift;
+    ASSERT_EQ(sins::fixed_status(), halved_status) << "i=" << i << " shift=" << shift;
+    overflows += halved_status != 0U ? 1 : 0;
+  }
+  EXPECT_GT(overflows, 10'000);  // the saturating cases were exercised
+  sins::clear_fixed_status();
+}
+
+TEST_F(FixedTest, WrappedDotProductSumsMatchTheHalvedSumOnEveryShift) {
+  expect_wrapped_sum_matches_halved_sum<std::int32_t, std::int64_t, std::uint64_t>(0x5eed0011U);
+  expect_wrapped_sum_matches_halved_sum<std::int64_t, I128, NativeU128>(0x5eed0012U);
+}
+
 #endif
 
 TEST_F(FixedTest, Int32ProductsAndQuotientsMatchA64BitReference) {

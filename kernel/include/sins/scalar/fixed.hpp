@@ -194,8 +194,7 @@ template <class SR, class Overflow, class I>
   if constexpr (Overflow::saturates) {
     constexpr U kMaxPositive = static_cast<U>(std::numeric_limits<SR>::max());
     const U bound = static_cast<U>(static_cast<U>(q >> (sizeof(I) * 8U - 1U)) ^ kMaxPositive);
-    const U mask = static_cast<U>(U{0} - static_cast<U>(overflow));
-    return static_cast<SR>(static_cast<U>(low ^ ((low ^ bound) & mask)));
+    return static_cast<SR>(overflow ? bound : low);
   } else {
     return static_cast<SR>(low);
   }
@@ -509,6 +508,38 @@ template <class SR, class Overflow, class I, class W>
       static_cast<I>(static_cast<I>(static_cast<W>(bits + addend + round_bit)) >> halved_shift));
 }
 
+// The same sum for 4 <= shift <= n - 2, without carrying it halved. S is summed modulo 2^(2n)
+// (wrapping, in the unsigned wide type) and rounded as if it were exact. That is right whenever
+// the result fits SR, since then |S| < 2^(2n-2) and nothing wrapped; and whenever it does not, the
+// wrapped value does not fit either: |S| <= 3 * 2^(2n-2) puts a wrapped S at least 2^(2n-2) from
+// zero, and a sum that only wraps in the rounding addition lands near -2^(2n-1); shifted by at
+// most n - 2 bits, neither fits n bits. Saturation then needs the sign of S, which the wrapped
+// value may have lost. G = sum (p_i >> (n+1)) gives it: each term is at most 2^(n-3), so G cannot
+// overflow the half width; S / 2^(n+1) lies in [G, G + 3); and an overflowing S has
+// |S| / 2^(n+1) >= 2^(shift-2) - 2^(shift-2-n), just under 4 for shift >= 4, so G >= 1 for a
+// positive S and G < 0 for a negative one.
+template <class SR, class Overflow, class I, class W>
+[[nodiscard]] constexpr SR round_wrapped_sum_of_products(I p0, I p1, I p2, unsigned shift) {
+  constexpr unsigned half_bits = sizeof(I) * 4U;
+  const auto sum = static_cast<I>(
+      static_cast<W>(static_cast<W>(static_cast<W>(p0) + static_cast<W>(p1)) + static_cast<W>(p2)));
+  const I q = shr_round_even_signed<I, W>(sum, shift);
+  using Half = std::conditional_t<(sizeof(I) > sizeof(std::int64_t)), std::int64_t, std::int32_t>;
+  const auto upper = [](I p) { return static_cast<Half>(p >> (half_bits + 1U)); };
+  const auto upper_sum = static_cast<Half>(static_cast<Half>(upper(p0) + upper(p1)) + upper(p2));
+  using U = UnsignedOf<SR>;
+  const auto low = static_cast<U>(q);
+  const bool overflow = static_cast<I>(static_cast<SR>(low)) != q;
+  record_fixed_status(overflow, FixedStatus::overflow);
+  if constexpr (Overflow::saturates) {
+    constexpr U kMaxPositive = static_cast<U>(std::numeric_limits<SR>::max());
+    const U bound = static_cast<U>(kMaxPositive + static_cast<U>(upper_sum < 0));
+    return static_cast<SR>(select_bits(overflow, bound, low));
+  } else {
+    return static_cast<SR>(low);
+  }
+}
+
 // The same on the portable two-word type: products formed from magnitudes and negated as needed.
 template <class SR, class Overflow>
 [[nodiscard]] constexpr SR round_sum_of_products_portable(
@@ -579,9 +610,16 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
       const I p = static_cast<I>(static_cast<I>(x.raw()) * static_cast<I>(y.raw()));
       return minus ? static_cast<I>(-p) : p;
     };
-    return R::from_raw(round_sum_of_products<SR, OR, I, W>(
-        product(a0, b0, subtract[0]), product(a1, b1, subtract[1]), product(a2, b2, subtract[2]),
-        static_cast<unsigned>(shift)));
+    constexpr auto storage_bits = static_cast<int>(sizeof(I) * 4U);
+    if constexpr (shift >= 4 && shift <= storage_bits - 2) {
+      return R::from_raw(round_wrapped_sum_of_products<SR, OR, I, W>(
+          product(a0, b0, subtract[0]), product(a1, b1, subtract[1]), product(a2, b2, subtract[2]),
+          static_cast<unsigned>(shift)));
+    } else {
+      return R::from_raw(round_sum_of_products<SR, OR, I, W>(
+          product(a0, b0, subtract[0]), product(a1, b1, subtract[1]), product(a2, b2, subtract[2]),
+          static_cast<unsigned>(shift)));
+    }
   }
 }
 
