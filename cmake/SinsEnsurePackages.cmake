@@ -8,7 +8,7 @@ function(sins_required_packages out_var)
   set(pkgs g++)
   if(SINS_BUILD_TESTS)
     list(APPEND pkgs libgtest-dev libgmock-dev libmpfr-dev gcc-arm-none-eabi
-         libstdc++-arm-none-eabi-newlib clang-tidy cppcheck valgrind)
+         libstdc++-arm-none-eabi-newlib clang clang-tidy cppcheck valgrind)
   endif()
   if(SINS_BUILD_BENCH)
     list(APPEND pkgs libbenchmark-dev valgrind)
@@ -35,23 +35,22 @@ function(sins_missing_packages out_var)
   set(${out_var} ${missing} PARENT_SCOPE)
 endfunction()
 
-function(sins_ensure_packages)
-  if(CMAKE_CROSSCOMPILING)
-    return()
-  endif()
+# Installs (as root) or asks for the given Debian packages. Toolchain files call it before
+# project() so that a cross build installs its compiler and emulator the way the host build does;
+# without dpkg it does nothing.
+function(sins_ensure_package_list)
   find_program(SINS_DPKG_QUERY dpkg-query)
   if(NOT SINS_DPKG_QUERY)
     message(STATUS "sins: no dpkg-query here; skipping the Debian package check")
     return()
   endif()
-  sins_required_packages(pkgs)
-  sins_missing_packages(missing ${pkgs})
+  sins_missing_packages(missing ${ARGN})
   if(NOT missing)
     return()
   endif()
   list(JOIN missing " " missing_str)
   execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
-  if(NOT uid STREQUAL "0" OR NOT SINS_AUTO_INSTALL_PACKAGES)
+  if(NOT uid STREQUAL "0" OR (DEFINED SINS_AUTO_INSTALL_PACKAGES AND NOT SINS_AUTO_INSTALL_PACKAGES))
     message(FATAL_ERROR
       "sins: this build needs Debian packages that are not installed: ${missing_str}\n"
       "Install them, then run the same command again:\n"
@@ -70,4 +69,14 @@ function(sins_ensure_packages)
     message(FATAL_ERROR
       "sins: 'apt-get install ${missing_str}' failed (exit ${rc}); run it by hand to see why")
   endif()
+endfunction()
+
+# The packages of the selected host build (sins_required_packages). Cross builds get theirs from
+# their toolchain file.
+function(sins_ensure_packages)
+  if(CMAKE_CROSSCOMPILING)
+    return()
+  endif()
+  sins_required_packages(pkgs)
+  sins_ensure_package_list(${pkgs})
 endfunction()

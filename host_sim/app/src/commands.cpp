@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -271,12 +273,57 @@ NavSettings apply_overrides(const Scenario& scenario, const NavOverrides& o) {
   return nav;
 }
 
+// The start state as binary64 bit patterns, for a program that reads the frame stream with the
+// kernel alone (the golden runner, tests/golden/runner): no decimal parsing, no rounding.
+std::string initial_state_text(const Scenario& s, const TruthState& t0) {
+  const auto bits = [](double x) {
+    return fmt::format("{:016x}", std::bit_cast<std::uint64_t>(x));
+  };
+  std::string out = fmt::format(
+      "# Start state of {} (written by `sins simulate`): binary64 bit patterns in hexadecimal.\n",
+      s.name);
+  const std::pair<const char*, double> fields[] = {
+      {"lat_rad", t0.lat_rad},
+      {"lon_rad", t0.lon_rad},
+      {"h_m", t0.height_m},
+      {"v_east_mps", t0.v_enu_mps.x()},
+      {"v_north_mps", t0.v_enu_mps.y()},
+      {"v_up_mps", t0.v_enu_mps.z()},
+      {"heading_rad", t0.heading_rad},
+      {"pitch_rad", t0.pitch_rad},
+      {"roll_rad", t0.roll_rad},
+      {"rate_hz", s.rate_hz},
+  };
+  for (const auto& [name, value] : fields) {
+    out += fmt::format("{} {}\n", name, bits(value));
+  }
+  const char* vertical = s.nav.height == HeightMode::fixed  ? "fixed"
+                         : s.nav.height == HeightMode::free ? "free"
+                                                            : "damped";
+  out += fmt::format("vertical {}\n", vertical);
+  return out;
+}
+
 void simulate_command(const SimulateOptions& options) {
-  const Scenario s = load_scenario(options.scenario);
+  Scenario s = load_scenario(options.scenario);
+  if (options.imu_output) {
+    const auto kind = imu_output_from_string(*options.imu_output);
+    if (!kind) {
+      throw std::invalid_argument(fmt::format(
+          "--imu-output {}: expected \"rates\" or \"increments\"", *options.imu_output));
+    }
+    s.imu.output = *kind;
+  }
   const Trajectory trajectory = make_trajectory(s);
   ensure_directory(options.output_dir, "-o");
   const auto imu_path = options.output_dir / "imu.bin";
   const auto truth_path = options.output_dir / "truth.csv";
+  const auto initial_path = options.output_dir / "initial.txt";
+  {
+    std::ofstream initial = open_output(initial_path);
+    initial << initial_state_text(s, trajectory.truth(0.0));
+    close_output(initial, initial_path);
+  }
   std::ofstream imu = open_output(imu_path, std::ios::binary);
   std::ofstream truth = open_output(truth_path);
   truth << truth_csv_header() << truth_csv_row(trajectory.truth(0.0));

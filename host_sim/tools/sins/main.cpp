@@ -39,11 +39,17 @@ int main(int argc, char** argv) {
 
   sins::sim::app::SimulateOptions simulate;
   CLI::App* sim = app.add_subcommand(
-      "simulate", "write the IMU frame stream DIR/imu.bin and the truth DIR/truth.csv");
+      "simulate",
+      "write the IMU frame stream DIR/imu.bin, the truth DIR/truth.csv and the start state "
+      "DIR/initial.txt");
   sim->add_option("scenario", simulate.scenario, "scenario file (TOML)")
       ->required()
       ->check(CLI::ExistingFile);
   sim->add_option("-o,--output", simulate.output_dir, "output directory")->required();
+  sim->add_option_function<std::string>(
+         "--imu-output", [&simulate](const std::string& v) { simulate.imu_output = v; },
+         "override [imu] output: rates or increments")
+      ->type_name("KIND");
 
   sins::sim::app::NavigateOptions navigate;
   CLI::App* nav =

@@ -158,6 +158,31 @@ TEST(SinsTool, SimulateThenNavigateWritesTheDocumentedFiles) {
   EXPECT_EQ(count_lines(nav), 1U + 51U);  // t = 0 and 10 Hz for 5 s
 }
 
+// initial.txt holds the start state exactly, as binary64 bit patterns; --imu-output switches the
+// frames to increments without editing the scenario, and a bad value names the flag.
+TEST(SinsTool, SimulateWritesTheExactStartStateAndTakesTheImuOutputOverride) {
+  const fs::path dir = scratch_dir("initial");
+  SimulateOptions s;
+  s.scenario = write_file(dir / "flight.toml", kFlight);
+  s.output_dir = dir / "out";
+  s.progress = false;
+  s.imu_output = "increments";
+  sins::sim::app::simulate_command(s);
+  const std::string initial = read_file(s.output_dir / "initial.txt");
+  // 60 deg = 1.0471975511965976 rad is 0x3ff0c152382d7365; 1000 Hz is 0x408f400000000000.
+  EXPECT_NE(initial.find("\nlat_rad 3ff0c152382d7365\n"), std::string::npos) << initial;
+  EXPECT_NE(initial.find("\nrate_hz 408f400000000000\n"), std::string::npos) << initial;
+  EXPECT_NE(initial.find("\nvertical fixed\n"), std::string::npos) << initial;
+  const std::string frames = read_file(s.output_dir / "imu.bin");
+  ASSERT_EQ(frames.size(), 5000U * 32U);
+  EXPECT_NE(static_cast<unsigned char>(frames[3]) & sins::proto::ImuFrame::status_increments, 0U);
+
+  s.imu_output = "counts";
+  const std::string error = error_of([&] { sins::sim::app::simulate_command(s); });
+  EXPECT_NE(error.find("--imu-output counts"), std::string::npos) << error;
+  EXPECT_NE(error.find("\"rates\" or \"increments\""), std::string::npos) << error;
+}
+
 TEST(SinsTool, BadInputsNameTheInputAndTheRemedy) {
   const fs::path dir = scratch_dir("errors");
   const fs::path scenario = write_file(dir / "flight.toml", kFlight);

@@ -562,8 +562,11 @@ template <class SR, class Overflow>
   const U128 mask = sub(shl(one, s), one);
   const U128 rem = add(shl(U128{q.hi & mask.hi, q.lo & mask.lo}, 2U), U128{0U, r});
   const U128 half = shl(one, shift - 1U);
-  const bool round_up = less(half, rem) | ((rem == half) & ((floor_q.lo & 1U) != 0U));
-  const U128 total = add(floor_q, U128{0U, static_cast<std::uint64_t>(round_up)});
+  // Above one half, or exactly one half with an odd floor: 0 or 1, formed without a branch.
+  const std::uint64_t round_up =
+      static_cast<std::uint64_t>(less(half, rem)) |
+      (static_cast<std::uint64_t>(rem == half) & (floor_q.lo & 1U));
+  const U128 total = add(floor_q, U128{0U, round_up});
   // The total fits SR iff it is the sign extension of its low bits.
   using U = UnsignedOf<SR>;
   const auto low = static_cast<U>(total.lo);

@@ -1,10 +1,13 @@
 // The subcommands of the `sins` tool (host_sim/tools/sins/main.cpp parses the command line).
 //
-//   sins simulate SCENARIO -o DIR       the IMU frame stream DIR/imu.bin and the truth
-//   DIR/truth.csv sins navigate FRAMES --scenario S   the kernel's solution DIR/nav.csv from a
-//   frame stream sins run SCENARIO                   both, compared with truth: a report, error
-//   series, plots sins table SCENARIO... --markdown F the largest errors per scenario, preset and
-//   scheme
+//   sins simulate SCENARIO -o DIR                the IMU frame stream DIR/imu.bin, the truth
+//                                                DIR/truth.csv and the start state
+//                                                DIR/initial.txt
+//   sins navigate FRAMES --scenario S -o DIR     the kernel's solution DIR/nav.csv
+//   sins run SCENARIO                            both, compared with truth: a report, error
+//                                                series, plots
+//   sins table SCENARIO... --markdown F          the largest errors per scenario, preset and
+//                                                scheme
 //
 // Each returns normally or throws std::exception with a message that names the input at fault
 // and what to do; main() prints it and exits with status 1.
@@ -34,6 +37,7 @@ struct NavOverrides {
 struct SimulateOptions {
   std::filesystem::path scenario;
   std::filesystem::path output_dir;
+  std::optional<std::string> imu_output;  // overrides [imu] output: "rates" or "increments"
   bool progress = true;
 };
 
