@@ -80,8 +80,8 @@ foreach(i RANGE ${last})
       if(a MATCHES "^step ${step} ${field} ([0-9a-f]+)$")
         set(actual_value "${CMAKE_MATCH_1}")
       endif()
-      set(first_step "first differing step of the excerpt: step ${step}, field ${field}: "
-                     "expected ${expected_value}, actual ${actual_value}")
+      string(CONCAT first_step "first differing step of the excerpt: step ${step}, field "
+             "${field}: expected ${expected_value}, actual ${actual_value}")
     endif()
   endif()
 endforeach()

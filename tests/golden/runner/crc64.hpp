@@ -16,8 +16,8 @@ inline constexpr std::uint64_t kCrc64ReflectedPolynomial = 0xC96C5795D7870F42ULL
 
 constexpr std::array<std::uint64_t, 256> make_crc64_table() {
   std::array<std::uint64_t, 256> table{};
-  for (std::uint64_t i = 0; i < 256U; ++i) {
-    std::uint64_t c = i;
+  for (std::size_t i = 0; i < 256U; ++i) {
+    auto c = static_cast<std::uint64_t>(i);
     for (int bit = 0; bit < 8; ++bit) {
       c = (c & 1U) != 0U ? (c >> 1U) ^ kCrc64ReflectedPolynomial : c >> 1U;
     }
