@@ -79,9 +79,21 @@ if(NOT CMAKE_CROSSCOMPILING)
       -DSCENARIOS=${sins_golden_scenarios} -DPRESETS=${sins_golden_presets}
       -DSCHEMES=${sins_golden_schemes}
       -P ${SINS_GOLDEN_DIR}/update.cmake
+    COMMAND ${CMAKE_COMMAND}
+      -DGOLDEN_DIR=${SINS_GOLDEN_DIR} -DDOC=${PROJECT_SOURCE_DIR}/docs/determinism.md
+      -DSCENARIOS=${sins_golden_scenarios} -DPRESETS=${sins_golden_presets}
+      -DSCHEMES=${sins_golden_schemes} -DMODE=write
+      -P ${SINS_GOLDEN_DIR}/hash_table.cmake
     DEPENDS sins_golden_runner
     COMMENT "Rewriting the golden outputs in tests/golden"
     VERBATIM)
+  add_test(NAME golden.hash_table_is_current
+    COMMAND ${CMAKE_COMMAND}
+      -DGOLDEN_DIR=${SINS_GOLDEN_DIR} -DDOC=${PROJECT_SOURCE_DIR}/docs/determinism.md
+      -DSCENARIOS=${sins_golden_scenarios} -DPRESETS=${sins_golden_presets}
+      -DSCHEMES=${sins_golden_schemes} -DMODE=check
+      -P ${SINS_GOLDEN_DIR}/hash_table.cmake)
+  set_tests_properties(golden.hash_table_is_current PROPERTIES LABELS golden)
   if(TARGET sins)
     # cmake --build --preset test --target golden-frames: regenerates the committed inputs
     # (frame streams and start states) from each SCENARIO/scenario.toml with `sins simulate`.
