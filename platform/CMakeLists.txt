@@ -2,3 +2,16 @@
 add_library(sins_platform INTERFACE)
 add_library(sins::platform ALIAS sins_platform)
 target_link_libraries(sins_platform INTERFACE sins::kernel)
+target_include_directories(sins_platform INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+
+# Bare-metal Cortex-M4F on the MPS2 AN386 (qemu-system-arm): start-up code, memory layout and the
+# correctly rounded binary64 run-time functions. Every bare-metal program links it.
+if(SINS_BARE_METAL)
+  add_library(sins_platform_mps2 OBJECT cortex-m/startup.cpp cortex-m/aeabi_binary64.cpp)
+  add_library(sins::platform_mps2 ALIAS sins_platform_mps2)
+  target_link_libraries(sins_platform_mps2 PUBLIC sins_platform PRIVATE sins_warnings)
+  # -nostartfiles: startup.cpp has the reset handler and runs the constructors itself.
+  target_link_options(sins_platform_mps2 INTERFACE
+    -T${CMAKE_CURRENT_SOURCE_DIR}/cortex-m/mps2_an386.ld --specs=nano.specs -nostartfiles)
+endif()

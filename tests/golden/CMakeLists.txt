@@ -7,17 +7,14 @@ set(SINS_GOLDEN_SCHEMES seed compensated compensated-rates)
 set(SINS_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The runner's I/O: POSIX on hosted systems, semihosting on bare metal (the toolchain file sets
-# SINS_BARE_METAL and the start-up code, linker script and options it needs).
+# SINS_BARE_METAL; sins::platform_mps2 brings the start-up code and the memory layout).
 if(SINS_BARE_METAL)
-  set(sins_golden_io runner/io_semihost.cpp ${SINS_BARE_METAL_SOURCES})
+  add_executable(sins_golden_runner runner/main.cpp runner/io_semihost.cpp)
+  target_link_libraries(sins_golden_runner PRIVATE sins::platform_mps2)
 else()
-  set(sins_golden_io runner/io_hosted.cpp)
+  add_executable(sins_golden_runner runner/main.cpp runner/io_hosted.cpp)
 endif()
-add_executable(sins_golden_runner runner/main.cpp ${sins_golden_io})
 target_link_libraries(sins_golden_runner PRIVATE sins::kernel sins_warnings)
-if(SINS_BARE_METAL)
-  target_link_options(sins_golden_runner PRIVATE ${SINS_BARE_METAL_LINK_OPTIONS})
-endif()
 
 # The emulator (a list) travels to the comparison script as one '|'-separated argument.
 string(REPLACE ";" "|" sins_golden_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")

@@ -1,0 +1,187 @@
+// IEEE-754 binary64 addition and conversions to binary64 in integer arithmetic, rounded to nearest,
+// ties to even, as IEEE 754-2019 sect. 4.3.1 and 5.4 require.
+//
+// Processors without a double-precision FPU (the Cortex-M4F has single precision only) take
+// `double` arithmetic from the compiler's run-time library. The one in GNU Arm Embedded 12.2
+// (libgcc's ieee754-df.S) rounds some subtractions wrongly: when the exponents differ by exactly 33
+// and the result loses one binade, the operand's low word has been folded into a sticky bit before
+// the one-bit normalising shift, so the round bit is lost and the result comes out one ulp low when
+// that bit was 1 (e.g. 1.0 + -0x1.f0d650f4508dbp-33 gives 0x1.ffffffffe0f29ap-1 instead of
+// ...29bp-1). The f64 preset then differs from the desktop's bits. platform/cortex-m links these
+// functions in place of libgcc's (aeabi_binary64.cpp), so the kernel's f64 results are the same
+// on every target (docs/determinism.md); the tests check them against the host's hardware.
+//
+// NaN results: a NaN operand is returned quieted (the first one if both are NaN), and an invalid
+// operation (inf - inf) gives the default NaN 0x7FF8000000000000. No exceptions are signalled.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+namespace sins::platform::soft_binary64 {
+
+inline constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63U;
+inline constexpr std::uint64_t kFractionMask = (std::uint64_t{1} << 52U) - 1U;
+inline constexpr std::uint64_t kExponentMax = 0x7FFU;
+inline constexpr std::uint64_t kQuietBit = std::uint64_t{1} << 51U;
+inline constexpr std::uint64_t kDefaultNan = 0x7FF8000000000000ULL;
+
+namespace detail {
+
+[[nodiscard]] constexpr std::uint64_t exponent_field(std::uint64_t x) {
+  return (x >> 52U) & kExponentMax;
+}
+
+[[nodiscard]] constexpr bool is_nan(std::uint64_t x) {
+  return exponent_field(x) == kExponentMax && (x & kFractionMask) != 0U;
+}
+
+// A binary64 from its sign bit, biased exponent e >= 1 and significand m with 3 extra low bits
+// (guard, round, sticky): m < 2^56, and m >= 2^55 unless the value is subnormal (e == 1). Rounds to
+// nearest even, carries into the exponent, and overflows to infinity.
+[[nodiscard]] constexpr std::uint64_t round_and_pack(std::uint64_t sign, std::uint64_t e,
+                                                     std::uint64_t m) {
+  const std::uint64_t low = m & 7U;
+  m >>= 3U;
+  if (low > 4U || (low == 4U && (m & 1U) != 0U)) {
+    ++m;
+  }
+  if ((m >> 53U) != 0U) {  // rounding carried out of the significand
+    m >>= 1U;
+    ++e;
+  }
+  if (e >= kExponentMax) {
+    return sign | (kExponentMax << 52U);
+  }
+  // Without the implicit bit the value is subnormal, whose exponent field is 0.
+  const std::uint64_t field = (m >> 52U) != 0U ? e : 0U;
+  return sign | (field << 52U) | (m & kFractionMask);
+}
+
+// An integer magnitude with a sign as a binary64, rounded to nearest even.
+[[nodiscard]] constexpr std::uint64_t from_magnitude(std::uint64_t sign, std::uint64_t magnitude) {
+  if (magnitude == 0U) {
+    return sign;
+  }
+  // Place the leading one at bit 55 (52 fraction bits and 3 extra bits below), keeping a sticky bit
+  // for what a right shift drops.
+  const int lead = 63 - std::countl_zero(magnitude);
+  const auto e = static_cast<std::uint64_t>(1023 + lead);
+  std::uint64_t m = 0;
+  if (lead <= 55) {
+    m = magnitude << static_cast<unsigned>(55 - lead);
+  } else {
+    const auto shift = static_cast<unsigned>(lead - 55);
+    const std::uint64_t dropped = magnitude & ((std::uint64_t{1} << shift) - 1U);
+    m = (magnitude >> shift) | (dropped != 0U ? 1U : 0U);
+  }
+  return round_and_pack(sign, e, m);
+}
+
+}  // namespace detail
+
+// a + b for binary64 bit patterns.
+[[nodiscard]] constexpr std::uint64_t add(std::uint64_t a, std::uint64_t b) {
+  using detail::exponent_field;
+  if (detail::is_nan(a)) {
+    return a | kQuietBit;
+  }
+  if (detail::is_nan(b)) {
+    return b | kQuietBit;
+  }
+  std::uint64_t ea = exponent_field(a);
+  std::uint64_t eb = exponent_field(b);
+  if (ea == kExponentMax) {  // a is infinite
+    return eb == kExponentMax && ((a ^ b) & kSignBit) != 0U ? kDefaultNan : a;
+  }
+  if (eb == kExponentMax) {
+    return b;
+  }
+  if (((a | b) & ~kSignBit) == 0U) {  // both zero: -0 only if both are -0
+    return a & b;
+  }
+  // |a| >= |b|: the magnitudes of IEEE values order as their bit patterns.
+  if ((a & ~kSignBit) < (b & ~kSignBit)) {
+    const std::uint64_t t = a;
+    a = b;
+    b = t;
+    const std::uint64_t te = ea;
+    ea = eb;
+    eb = te;
+  }
+  // Significands with the implicit bit (subnormals: exponent 1, no implicit bit) and 3 extra bits.
+  std::uint64_t ma = (a & kFractionMask) | (ea != 0U ? std::uint64_t{1} << 52U : 0U);
+  std::uint64_t mb = (b & kFractionMask) | (eb != 0U ? std::uint64_t{1} << 52U : 0U);
+  ea = ea != 0U ? ea : 1U;
+  eb = eb != 0U ? eb : 1U;
+  ma <<= 3U;
+  mb <<= 3U;
+  // Align b; what falls off becomes the sticky bit. With three extra bits this is exact enough:
+  // a shift of 0 or 1 loses nothing, and after a larger one the result loses at most one binade.
+  const std::uint64_t d = ea - eb;
+  if (d >= 58U) {
+    mb = mb != 0U ? 1U : 0U;
+  } else if (d != 0U) {
+    const std::uint64_t dropped = mb & ((std::uint64_t{1} << d) - 1U);
+    mb = (mb >> d) | (dropped != 0U ? 1U : 0U);
+  }
+  const std::uint64_t sign = a & kSignBit;
+  std::uint64_t m = ((a ^ b) & kSignBit) != 0U ? ma - mb : ma + mb;
+  if (m == 0U) {
+    return 0U;  // exact cancellation is +0 when rounding to nearest
+  }
+  std::uint64_t e = ea;
+  if ((m >> 56U) != 0U) {  // the sum carried into a new binade
+    m = (m >> 1U) | (m & 1U);
+    ++e;
+  }
+  // Normalise after cancellation, down to the subnormal range at most.
+  const int lead = 63 - std::countl_zero(m);
+  if (lead < 55) {
+    auto shift = static_cast<std::uint64_t>(55 - lead);
+    if (shift > e - 1U) {
+      shift = e - 1U;
+    }
+    m <<= shift;
+    e -= shift;
+  }
+  return detail::round_and_pack(sign, e, m);
+}
+
+// a - b.
+[[nodiscard]] constexpr std::uint64_t subtract(std::uint64_t a, std::uint64_t b) {
+  return add(a, b ^ kSignBit);
+}
+
+// Conversions to binary64: exact for binary32 and 32-bit integers, rounded to nearest even for
+// 64-bit integers.
+[[nodiscard]] constexpr std::uint64_t from_binary32(std::uint32_t f) {
+  const std::uint64_t sign = static_cast<std::uint64_t>(f >> 31U) << 63U;
+  const std::uint32_t e = (f >> 23U) & 0xFFU;
+  const std::uint64_t fraction = f & 0x7FFFFFU;
+  if (e == 0xFFU) {  // infinity, or NaN quieted with its payload kept
+    return sign | (kExponentMax << 52U) | (fraction << 29U) | (fraction != 0U ? kQuietBit : 0U);
+  }
+  if (e == 0U) {
+    if (fraction == 0U) {
+      return sign;
+    }
+    // Subnormal binary32: value = fraction * 2^-149, a normal binary64.
+    const int lead = 63 - std::countl_zero(fraction);
+    const auto e64 = static_cast<std::uint64_t>(1023 - 149 + lead);
+    return sign | (e64 << 52U) | ((fraction << static_cast<unsigned>(52 - lead)) & kFractionMask);
+  }
+  return sign | (static_cast<std::uint64_t>(e - 127U + 1023U) << 52U) | (fraction << 29U);
+}
+
+[[nodiscard]] constexpr std::uint64_t from_int64(std::int64_t i) {
+  const std::uint64_t magnitude =
+      i < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(i) : static_cast<std::uint64_t>(i);
+  return detail::from_magnitude(i < 0 ? kSignBit : 0U, magnitude);
+}
+
+[[nodiscard]] constexpr std::uint64_t from_uint64(std::uint64_t u) {
+  return detail::from_magnitude(0U, u);
+}
+
+}  // namespace sins::platform::soft_binary64

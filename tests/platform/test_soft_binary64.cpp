@@ -1,0 +1,138 @@
+// The integer binary64 addition and conversions that replace the Cortex-M run-time library's
+// (sins/platform/soft_binary64.hpp), against the host's IEEE-754 hardware: the same bits for every
+// operand class and every exponent difference, the case that library gets wrong included.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "sins/platform/soft_binary64.hpp"
+
+namespace {
+
+namespace sb = sins::platform::soft_binary64;
+
+std::uint64_t bits(double x) {
+  return std::bit_cast<std::uint64_t>(x);
+}
+
+// The hardware's sum; NaN results compared as "some NaN" (payload rules differ between FPUs).
+void expect_sum_matches(std::uint64_t a, std::uint64_t b) {
+  const double hw = std::bit_cast<double>(a) + std::bit_cast<double>(b);
+  const std::uint64_t soft = sb::add(a, b);
+  if (hw != hw) {
+    const double s = std::bit_cast<double>(soft);
+    ASSERT_TRUE(s != s) << std::hex << a << " + " << b;
+    return;
+  }
+  ASSERT_EQ(soft, bits(hw)) << std::hex << a << " + " << b;
+  ASSERT_EQ(sb::subtract(a, b ^ sb::kSignBit), bits(hw)) << std::hex << a << " - " << b;
+}
+
+// A random binary64 with the given biased exponent field and a random sign and fraction.
+std::uint64_t with_exponent(std::mt19937_64& rng, std::uint64_t e) {
+  return (rng() & sb::kSignBit) | (e << 52U) | (rng() & sb::kFractionMask);
+}
+
+TEST(SoftBinary64, SumsMatchTheHardwareForEveryExponentDifference) {
+  std::mt19937_64 rng(0x5eed0b64U);
+  for (int i = 0; i < 4'000'000; ++i) {
+    const std::uint64_t ea = 1U + rng() % 2046U;
+    const std::uint64_t d = rng() % 70U;  // 0 .. 69: beyond 57 only the sticky bit is left
+    const std::uint64_t eb = ea > d ? ea - d : 0U;
+    expect_sum_matches(with_exponent(rng, ea), with_exponent(rng, eb));
+  }
+}
+
+// Exponent difference 33 with a one-binade loss: 1 - y for y just above 2^-33, where the Cortex-M
+// run-time library drops the round bit.
+TEST(SoftBinary64, TheCaseTheRunTimeLibraryRoundsWronglyIsCorrectlyRounded) {
+  EXPECT_EQ(sb::add(bits(1.0), 0xbdef0d650f4508dbULL), 0x3fefffffffe0f29bULL);
+  EXPECT_EQ(sb::add(bits(1.0), 0xbdef0d650f4508dbULL), bits(1.0 + -0x1.f0d650f4508dbp-33));
+  std::mt19937_64 rng(0x5eed0b65U);
+  for (int i = 0; i < 1'000'000; ++i) {
+    const std::uint64_t ea = 2U + rng() % 2000U;
+    const std::uint64_t a = with_exponent(rng, ea + 33U) & ~sb::kSignBit;
+    const std::uint64_t b = with_exponent(rng, ea) | sb::kSignBit;
+    expect_sum_matches(a, b);
+  }
+}
+
+TEST(SoftBinary64, SpecialOperandsCancellationAndTheSubnormalRange) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double min_normal = std::numeric_limits<double>::min();
+  const double max = std::numeric_limits<double>::max();
+  const std::vector<double> special = {0.0,
+                                       -0.0,
+                                       1.0,
+                                       -1.0,
+                                       inf,
+                                       -inf,
+                                       nan,
+                                       tiny,
+                                       -tiny,
+                                       min_normal,
+                                       -min_normal,
+                                       max,
+                                       -max,
+                                       0.5,
+                                       3.0 * tiny,
+                                       min_normal - tiny,
+                                       1e308,
+                                       -1e-308,
+                                       0x1p-1022 + 0x1p-1074};
+  for (const double a : special) {
+    for (const double b : special) {
+      expect_sum_matches(bits(a), bits(b));
+    }
+  }
+  // Exact cancellation is +0; x + -x for random x.
+  std::mt19937_64 rng(0x5eed0b66U);
+  for (int i = 0; i < 100'000; ++i) {
+    const std::uint64_t x = with_exponent(rng, rng() % 2047U);
+    expect_sum_matches(x, x ^ sb::kSignBit);
+    // Near-cancellation: x and -x one ulp apart, and values around the subnormal boundary.
+    expect_sum_matches(x, (x + 1U) ^ sb::kSignBit);
+    expect_sum_matches(with_exponent(rng, rng() % 3U), with_exponent(rng, rng() % 3U));
+  }
+  // Overflow to infinity and NaN operands keep their payload, quieted.
+  EXPECT_EQ(sb::add(bits(max), bits(max)), bits(inf));
+  EXPECT_EQ(sb::add(0x7FF0000000000001ULL, bits(1.0)), 0x7FF8000000000001ULL);
+  EXPECT_EQ(sb::add(bits(inf), bits(-inf)), sb::kDefaultNan);
+}
+
+TEST(SoftBinary64, ConversionsMatchTheHardware) {
+  std::mt19937_64 rng(0x5eed0b67U);
+  for (int i = 0; i < 2'000'000; ++i) {
+    const auto f = static_cast<std::uint32_t>(rng());
+    const float x = std::bit_cast<float>(f);
+    if (x == x) {
+      ASSERT_EQ(sb::from_binary32(f), bits(static_cast<double>(x))) << std::hex << f;
+    } else {
+      // NaN: quieted, payload kept in the top fraction bits.
+      ASSERT_EQ(sb::from_binary32(f), (static_cast<std::uint64_t>(f >> 31U) << 63U) |
+                                          0x7FF8000000000000ULL |
+                                          (static_cast<std::uint64_t>(f & 0x7FFFFFU) << 29U));
+    }
+    const std::uint64_t u = rng() >> (rng() % 64U);
+    ASSERT_EQ(sb::from_uint64(u), bits(static_cast<double>(u))) << u;
+    const auto s = static_cast<std::int64_t>(rng()) >> (rng() % 64U);
+    ASSERT_EQ(sb::from_int64(s), bits(static_cast<double>(s))) << s;
+  }
+  for (const std::int64_t s : {std::numeric_limits<std::int64_t>::min(), std::int64_t{-1},
+                               std::int64_t{0}, std::numeric_limits<std::int64_t>::max()}) {
+    EXPECT_EQ(sb::from_int64(s), bits(static_cast<double>(s))) << s;
+  }
+  EXPECT_EQ(sb::from_uint64(~std::uint64_t{0}), bits(18446744073709551615.0));
+  // Every binary32 subnormal boundary.
+  for (std::uint32_t f : {0x00000001U, 0x007FFFFFU, 0x00800000U, 0x80000001U, 0x807FFFFFU}) {
+    EXPECT_EQ(sb::from_binary32(f), bits(static_cast<double>(std::bit_cast<float>(f)))) << f;
+  }
+}
+
+}  // namespace
