@@ -366,6 +366,55 @@ TEST_F(FixedTest, WrappedDotProductSumsMatchTheHalvedSumOnEveryShift) {
   expect_wrapped_sum_matches_halved_sum<std::int64_t, I128, NativeU128>(0x5eed0012U);
 }
 
+// Error feedback: a product repeated n times sums to within one LSB of n times the exact product
+// (plain rounding drifts by up to n/2 LSB), every single result is within one LSB of the exact
+// product, and a saturating product still saturates and raises the flag.
+TEST_F(FixedTest, ProductsWithErrorFeedbackDoNotDriftWhenRepeated) {
+  using Rate = Fixed<std::int64_t, 55>;
+  using Time = Fixed<std::int64_t, 60>;
+  using Angle = Fixed<std::int64_t, 60>;
+  constexpr int kShift = 55;
+  std::mt19937_64 rng(0x5eed0013U);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Rate w = Rate::from_raw(static_cast<std::int64_t>(rng()) >> (8 + rng() % 40U));
+    const Time half_tau = Time::from_raw(static_cast<std::int64_t>(rng() >> 12U));
+    const I128 exact = static_cast<I128>(w.raw()) * static_cast<I128>(half_tau.raw());
+    sins::RoundingResidual residual;
+    I128 sum = 0;
+    constexpr int kCalls = 20'000;
+    for (int n = 1; n <= kCalls; ++n) {
+      const Angle phi = sins::mul_with_feedback<Angle>(w, half_tau, residual);
+      const I128 scaled = static_cast<I128>(phi.raw()) << kShift;
+      ASSERT_LE(scaled - exact, static_cast<I128>(1) << kShift) << trial;
+      ASSERT_GE(scaled - exact, -(static_cast<I128>(1) << kShift)) << trial;
+      sum += scaled;
+      const I128 drift = sum - exact * n;
+      ASSERT_LE(drift, static_cast<I128>(1) << kShift) << trial << " " << n;
+      ASSERT_GE(drift, -(static_cast<I128>(1) << kShift)) << trial << " " << n;
+    }
+  }
+  // A product whose plain rounding repeats the same error: 1 * 2^-55 times 1/3 is 10.667 LSB of
+  // Q3.60, which rounds to 11 every time, a drift of a third of an LSB per call.
+  const Rate w = Rate::from_raw(1);
+  const Time third = Time::from_raw((std::int64_t{1} << 60) / 3);
+  sins::RoundingResidual residual;
+  std::int64_t with_feedback = 0;
+  std::int64_t plain = 0;
+  for (int n = 0; n < 3000; ++n) {
+    with_feedback += sins::mul_with_feedback<Angle>(w, third, residual).raw();
+    plain += sins::mul<Angle>(w, third).raw();
+  }
+  EXPECT_EQ(plain, 33000);
+  EXPECT_LE(std::abs(with_feedback - 32000), 1);
+  EXPECT_FALSE(sins::fixed_status_raised(FixedStatus::overflow));
+
+  sins::RoundingResidual saturating;
+  const Angle big = sins::mul_with_feedback<Angle>(Rate::max(), Time::max(), saturating);
+  EXPECT_EQ(big.raw(), Angle::max().raw());
+  EXPECT_TRUE(sins::fixed_status_raised(FixedStatus::overflow));
+  sins::clear_fixed_status();
+}
+
 #endif
 
 TEST_F(FixedTest, Int32ProductsAndQuotientsMatchA64BitReference) {

@@ -140,6 +140,22 @@ TEST(SeedScheme, ParallelFlightMatchesClosedFormQ64) {
   EXPECT_LE(r.max_errors.attitude_rad, 1e-9);
 }
 
+// With constant signals every step repeats the same roundings. q64 rounds the per-step rotation
+// vectors with error feedback (sins::mul_with_feedback), so they do not add up to a tilt drift, and
+// q64's errors stay below f64's. (The height is the exception: f64's stays exactly 0 because its
+// per-step height increments, about 1e-13 m against an ulp of 4.5e-13 m at 3 km, round away;
+// q64's, 3.7e-10 m after 10 minutes, follows its vertical velocity error.)
+TEST(SeedScheme, ParallelFlightQ64DoesNotLoseToF64) {
+  const RunResult q64 = run_parallel_flight<PresetQ64>(parallel_45(), 0.0, kTenMinuteSteps,
+                                                       sins::nav::VerticalMode::free);
+  const RunResult f64 = run_parallel_flight<PresetF64>(parallel_45(), 0.0, kTenMinuteSteps,
+                                                       sins::nav::VerticalMode::free);
+  EXPECT_LE(q64.max_errors.horizontal_m, 1.1 * f64.max_errors.horizontal_m);
+  EXPECT_LE(q64.max_errors.velocity_mps, 1.1 * f64.max_errors.velocity_mps);
+  EXPECT_LE(q64.max_errors.attitude_rad, 1.1 * f64.max_errors.attitude_rad);
+  EXPECT_LE(q64.max_errors.height_m, 1e-9);
+}
+
 TEST(SeedScheme, ParallelFlightMatchesClosedFormF64) {
   const RunResult r = run_parallel_flight<PresetF64>(parallel_45(), 0.0, kTenMinuteSteps,
                                                      sins::nav::VerticalMode::free);

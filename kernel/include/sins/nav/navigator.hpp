@@ -154,8 +154,14 @@ class Navigator {
     const AdamsTerms<P> now = adams_terms(state_, reciprocals_);
 
     // phi_IN = -1/2 (3 omega_IN,m-1 - omega_IN,m-2) tau                 (Adams-Bashforth 2)
-    const math::Vec3<Ang> phi_in =
-        -math::scale_as<Ang>(adams2(now.omega_in_n, adams_.omega_in_n_prev2), half_tau_s_);
+    // (Fixed point rounds each component with error feedback, so that a constant rate does not
+    // turn a repeated rounding into an attitude drift; floating point multiplies as written.)
+    const math::Vec3<typename P::rate> omega_in_ab2 =
+        adams2(now.omega_in_n, adams_.omega_in_n_prev2);
+    const math::Vec3<Ang> phi_in = -math::Vec3<Ang>{
+        {sins::mul_with_feedback<Ang>(omega_in_ab2.v[0], half_tau_s_, phi_in_residual_[0]),
+         sins::mul_with_feedback<Ang>(omega_in_ab2.v[1], half_tau_s_, phi_in_residual_[1]),
+         sins::mul_with_feedback<Ang>(omega_in_ab2.v[2], half_tau_s_, phi_in_residual_[2])}};
     // C_BN,m = exp(phi_IN^) C_BN,m-1 exp(phi_IB^)                       (seed eq. 8)
     const math::Mat3<D> c_bn_prev = state_.c_bn;
     const math::Vec3<Ang> phi_ib = scheme_.rotation_vector(sample, c_bn_prev);
@@ -250,6 +256,7 @@ class Navigator {
   typename P::height external_height_m_{};
   typename P::accel vertical_error_mps2_{};
   VerticalLoop<P> loop_{};
+  RoundingResidual phi_in_residual_[3]{};  // error feedback of phi_IN (fixed point)
   VerticalMode mode_ = VerticalMode::free;
   bool orthonormalize_c_bn_next_ = true;
   std::uint32_t status_ = 0U;

@@ -38,7 +38,11 @@ class SeedRates {
     if (!has_previous_) {
       prime(s, c_bn_prev);  // the first-step rule: the newest sample stands in for t_0
     }
-    return math::scale_as<typename P::angle>(omega_prev_ + s.omega_ib_b_radps, half_tau_s_);
+    using Ang = typename P::angle;
+    const math::Vec3<typename P::rate> sum = omega_prev_ + s.omega_ib_b_radps;
+    return {{sins::mul_with_feedback<Ang>(sum.v[0], half_tau_s_, phi_residual_[0]),
+             sins::mul_with_feedback<Ang>(sum.v[1], half_tau_s_, phi_residual_[1]),
+             sins::mul_with_feedback<Ang>(sum.v[2], half_tau_s_, phi_residual_[2])}};
   }
 
   // dV_BN = 1/2 (C_BN,m-1 f_{m-1} + C_BN,m f_m) tau
@@ -59,6 +63,7 @@ class SeedRates {
   math::Vec3<typename P::accel> f_n_prev_{};   // C_BN,m-1 f^B_{m-1}
   math::Vec3<typename P::accel> f_n_{};        // C_BN,m f^B_m, kept for the next step
   typename P::time half_tau_s_{};
+  RoundingResidual phi_residual_[3]{};  // error feedback of phi_IB (fixed point)
   bool has_previous_ = false;
 };
 

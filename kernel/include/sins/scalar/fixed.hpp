@@ -563,9 +563,8 @@ template <class SR, class Overflow>
   const U128 rem = add(shl(U128{q.hi & mask.hi, q.lo & mask.lo}, 2U), U128{0U, r});
   const U128 half = shl(one, shift - 1U);
   // Above one half, or exactly one half with an odd floor: 0 or 1, formed without a branch.
-  const std::uint64_t round_up =
-      static_cast<std::uint64_t>(less(half, rem)) |
-      (static_cast<std::uint64_t>(rem == half) & (floor_q.lo & 1U));
+  const std::uint64_t round_up = static_cast<std::uint64_t>(less(half, rem)) |
+                                 (static_cast<std::uint64_t>(rem == half) & (floor_q.lo & 1U));
   const U128 total = add(floor_q, U128{0U, round_up});
   // The total fits SR iff it is the sign extension of its low bits.
   using U = UnsignedOf<SR>;
@@ -640,6 +639,42 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
 template <FixedPoint R, FixedPoint A, FixedPoint B>
 [[nodiscard]] constexpr R fixed_difference_of_products(A a, B b, A c, B d) {
   return detail::signed_dot3<R>(a, b, c, d, A{}, B{}, {false, true, false});
+}
+
+// The rounding residual a product carries to the next one (mul_with_feedback), in units of the
+// exact product's LSB.
+struct RoundingResidual {
+  std::int64_t units = 0;
+};
+
+// a * b rounded into R with error feedback: the residual the previous call left is added to the
+// exact product before rounding, and the new residual is kept, so that over n calls the sum of
+// the results stays within one LSB of R of the exact sum, instead of drifting by up to n / 2 LSB
+// when the roundings repeat (constant inputs). q1 = round(a b) comes from mul<R>; the exact
+// remainder a b - q1 2^s needs only the low 64 bits of the product (|remainder| <= 2^(s-1)), and
+// with the residual r it gives t = remainder + r in [-2^s, 2^s]; the correction is
+// round_half_up(t / 2^s) in {-1, 0, 1}, the new residual t minus that correction times 2^s.
+// Requires 1 <= s = A::frac_bits + B::frac_bits - R::frac_bits <= 62. Branch-free: constant cost.
+template <FixedPoint R, FixedPoint A, FixedPoint B>
+[[nodiscard]] constexpr R mul_with_feedback(A a, B b, RoundingResidual& residual) {
+  constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
+  static_assert(shift >= 1 && shift <= 62, "the residual must fit 63 bits");
+  const R q1 = mul<R>(a, b);
+  const auto low_product =
+      static_cast<std::uint64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(a.raw())) *
+                                 static_cast<std::uint64_t>(static_cast<std::int64_t>(b.raw())));
+  const auto q1_scaled = static_cast<std::uint64_t>(
+      static_cast<std::uint64_t>(static_cast<std::int64_t>(q1.raw())) << shift);
+  // Clamped, so that a saturated q1 (whose remainder means nothing) moves it by one LSB at most.
+  constexpr std::int64_t kUnit = std::int64_t{1} << shift;
+  const auto remainder = static_cast<std::int64_t>(low_product - q1_scaled);
+  std::int64_t t = static_cast<std::int64_t>(static_cast<std::uint64_t>(remainder) +
+                                             static_cast<std::uint64_t>(residual.units));
+  t = t > kUnit ? kUnit : t;
+  t = t < -kUnit ? -kUnit : t;
+  const std::int64_t correction = (t + kUnit / 2) >> shift;  // floor((t + 2^(s-1)) / 2^s)
+  residual.units = t - correction * kUnit;
+  return q1 + R::from_raw(static_cast<typename R::storage_type>(correction));
 }
 
 // Host code and tests only: the kernel never converts through double. The value of x, rounded to

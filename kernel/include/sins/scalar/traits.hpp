@@ -97,6 +97,15 @@ requires std::floating_point<R> && std::same_as<A, R> && std::same_as<B, R>
   return a / b;
 }
 
+// a * b with error feedback (fixed point: mul_with_feedback in fixed.hpp). Floating point rounds
+// relative to the value, so a repeated product does not drift by whole LSBs; it keeps the plain
+// product and leaves the residual alone, so that the float presets stay bit for bit as written.
+template <class R, class A, class B>
+requires std::floating_point<R> && std::same_as<A, R> && std::same_as<B, R>
+[[nodiscard]] constexpr R mul_with_feedback(A a, B b, RoundingResidual& /*residual*/) {
+  return a * b;
+}
+
 // (a0 b0 + a1 b1) + a2 b2 in R. Floating point: each product rounded, summed in that order.
 // Fixed point: the exact sum rounded once (fixed_dot3). Both are deterministic; the fixed-point
 // form is also the more accurate and the cheaper one.
