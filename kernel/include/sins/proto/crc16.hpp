@@ -9,6 +9,10 @@
 //   crc16_ccitt_false          one lookup in a 256-entry table per byte. The table (512 bytes of
 //                              read-only data) is computed at compile time from the bitwise form.
 // docs/imu-frame.md gives the instruction counts of both on the Cortex-M4F.
+//
+// crc16_ccitt_false_slide keeps the CRC of the last n bytes of a stream (a sliding window) with one
+// step per byte: the byte entering the window is shifted in, the byte leaving it is cancelled by a
+// second 256-entry table that depends on n (make_crc16_ccitt_false_window_table).
 #pragma once
 
 #include <cstddef>
@@ -77,6 +81,49 @@ inline constexpr Crc16Table crc16_ccitt_false_table = make_crc16_ccitt_false_tab
     crc = crc16_ccitt_false_update(crc, data[i]);
   }
   return crc;
+}
+
+// CRC-16/CCITT-FALSE of n zero bytes.
+[[nodiscard]] constexpr std::uint16_t crc16_ccitt_false_of_zeros(std::size_t n) {
+  std::uint16_t crc = crc16_ccitt_false_init;
+  for (std::size_t i = 0; i < n; ++i) {
+    crc = crc16_ccitt_false_update(crc, 0U);
+  }
+  return crc;
+}
+
+// Sliding window of n bytes. Write the register step as crc <- Z(crc) XOR E(byte), with Z the step
+// of a zero byte and E(b) the step of b from a zero register; both are linear over GF(2). The CRC
+// of the window m_1..m_n is then
+//   R = Z^n(0xFFFF) XOR sum_j Z^(n-j)(E(m_j)).
+// Shifting m_(n+1) in gives Z(R) XOR E(m_(n+1)), which still holds m_1 as Z^n(E(m_1)) and the
+// initial value as Z^(n+1)(0xFFFF) instead of Z^n(0xFFFF). Both are cancelled by one XOR:
+//   R' = crc16_ccitt_false_update(R, m_(n+1)) XOR table[m_1],
+//   table[b] = Z^n(E(b)) XOR Z^(n+1)(0xFFFF) XOR Z^n(0xFFFF)
+//            = CRC(b followed by n zero bytes) XOR CRC(n zero bytes).
+// A stream is taken to be preceded by zero bytes, so the window starts as CRC(n zero bytes).
+[[nodiscard]] constexpr Crc16Table make_crc16_ccitt_false_window_table(std::size_t window_bytes) {
+  const std::uint16_t zeros = crc16_ccitt_false_of_zeros(window_bytes);
+  Crc16Table t{};
+  for (std::size_t b = 0; b < 256U; ++b) {
+    std::uint16_t crc =
+        crc16_ccitt_false_update(crc16_ccitt_false_init, static_cast<std::uint8_t>(b));
+    for (std::size_t i = 0; i < window_bytes; ++i) {
+      crc = crc16_ccitt_false_update(crc, 0U);
+    }
+    t.entry[b] = static_cast<std::uint16_t>(crc ^ zeros);
+  }
+  return t;
+}
+
+// The CRC of a window after one byte enters it and its oldest byte leaves it. `window_table` is
+// make_crc16_ccitt_false_window_table(n) for the window length n. Two lookups, no loop.
+[[nodiscard]] constexpr std::uint16_t crc16_ccitt_false_slide(std::uint16_t crc,
+                                                              std::uint8_t entering,
+                                                              std::uint8_t leaving,
+                                                              const Crc16Table& window_table) {
+  return static_cast<std::uint16_t>(crc16_ccitt_false_update(crc, entering) ^
+                                    window_table.entry[leaving]);
 }
 
 }  // namespace sins::proto

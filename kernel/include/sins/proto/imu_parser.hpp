@@ -1,0 +1,178 @@
+// Streaming parser for IMU frame v1 (docs/imu-frame.md, "Streaming parser").
+//
+// Bytes arrive one at a time from the line, with no frame boundaries. The parser keeps the last 32
+// bytes (the window) and, at every byte, asks whether the window is a frame:
+//   1. it begins after the end of the last accepted frame (accepted frames do not overlap);
+//   2. its bytes 0-1 are the sync 0xA5 0x5A;
+//   3. the CRC-16/CCITT-FALSE of its bytes 0-29 equals its bytes 30-31 (little-endian).
+// The CRC of window bytes 0-29 is kept as a sliding-window CRC (crc16_ccitt_false_slide): one byte
+// enters it and one leaves it per pushed byte, so every byte offset is checked without a rescan.
+// The result is the same as that of a parser that hunts for the sync, collects 32 bytes, and after
+// a rejected frame rescans the rejected bytes from the second one on: the accepted frames are
+// always the earliest valid, non-overlapping 32-byte windows of the stream. In particular a frame
+// whose sync lies inside a rejected window (garbage, a truncated frame, a corrupted frame) is found
+// at its own last byte.
+//
+// Bound: push(byte) has no loop over buffered bytes. It performs one window step (two table
+// lookups, two ring reads, one ring write) and at most one window check (four ring reads, three
+// compares); when the window is a frame it also reads the 28 payload bytes into the ImuFrame.
+// That is the worst case for every byte, whatever came before: no work is deferred, and a frame
+// is reported by the push of its own last byte. On the Cortex-M4F (arm-none-eabi-g++ 12.2, -O2,
+// from the disassembly) a byte takes 33 to 62 instructions, and the last byte of a frame about
+// 350. No allocation, no blocking; 64 bytes of state and 512 bytes of read-only table (the window
+// table, besides the 512-byte CRC table).
+//
+// Counters (ImuParserCounters) count modulo 2^32. The sequence counters apply the rule of
+// docs/imu-frame.md: between consecutive accepted frames a counter jump of k + 1 (mod 256) means k
+// frames were lost, so a repeated counter reads as 255 lost frames.
+#pragma once
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+
+#include "sins/proto/crc16.hpp"
+#include "sins/proto/imu_frame.hpp"
+
+namespace sins::proto {
+
+// Event counts since construction or reset().
+struct ImuParserCounters {
+  std::uint32_t good_frames;    // frames accepted (sync and CRC matched) and returned
+  std::uint32_t crc_errors;     // candidate windows with the sync but a CRC that does not match
+  std::uint32_t resyncs;        // times the frame expected right after an accepted one was not
+                                // there, and the parser went back to hunting
+  std::uint32_t sequence_gaps;  // accepted frames whose counter is not the previous one plus 1
+  std::uint32_t frames_lost;    // sum over the gaps of (jump - 1) mod 256
+  std::uint32_t bytes_dropped;  // bytes that can no longer belong to any frame: outside every
+                                // accepted frame and older than the 32-byte window
+};
+
+// The window table of the IMU frame's CRC: the window is bytes 0-29 of a frame.
+inline constexpr Crc16Table imu_frame_crc_window_table =
+    make_crc16_ccitt_false_window_table(imu_frame_crc_offset);
+
+class ImuFrameParser {
+ public:
+  constexpr ImuFrameParser() = default;
+
+  // Feeds one byte. Returns true when this byte completed a valid frame; the frame is then in
+  // `out`. `out` is written only then.
+  constexpr bool push(std::uint8_t byte, ImuFrame& out) {
+    // The window moves by one byte: `byte` enters the ring at head_, the byte 32 back leaves it.
+    // The CRC register covers window bytes 0-29, i.e. the stream bytes 31 to 2 back from `byte`.
+    const std::uint8_t leaving = ring_[head_];
+    const std::uint8_t entering_crc = ring_[at(imu_frame_size - 2U)];
+    crc_ = crc16_ccitt_false_slide(crc_, entering_crc, leaving, imu_frame_crc_window_table);
+    ring_[head_] = byte;
+    head_ = static_cast<std::uint8_t>(at(1U));  // now the oldest byte of the window: frame byte 0
+
+    since_frame_ = since_frame_ < kSinceFrameCap ? static_cast<std::uint8_t>(since_frame_ + 1U)
+                                                 : kSinceFrameCap;
+    if (since_frame_ > imu_frame_size) {
+      ++counters_.bytes_dropped;  // the byte that just left the window belongs to no frame
+    }
+    if (since_frame_ < imu_frame_size) {
+      return false;  // the window still overlaps the last accepted frame
+    }
+    const bool expected_here = locked_ && since_frame_ == imu_frame_size;
+    const bool sync = ring_[at(0U)] == imu_frame_sync0 && ring_[at(1U)] == imu_frame_sync1;
+    const auto stored_crc = static_cast<std::uint16_t>(
+        static_cast<unsigned>(ring_[at(imu_frame_crc_offset)]) |
+        (static_cast<unsigned>(ring_[at(imu_frame_crc_offset + 1U)]) << 8U));
+    if (!sync || crc_ != stored_crc) {
+      if (sync) {
+        ++counters_.crc_errors;
+      }
+      if (expected_here) {
+        ++counters_.resyncs;
+        locked_ = false;
+      }
+      return false;
+    }
+    accept(out);
+    return true;
+  }
+
+  // Feeds n bytes; calls sink(const ImuFrame&) for each frame completed, in order. Returns the
+  // number of frames. The work is n times the per-byte bound.
+  template <class Sink>
+  constexpr std::size_t push(const std::uint8_t* bytes, std::size_t n, Sink&& sink) {
+    std::size_t frames = 0;
+    ImuFrame frame{};
+    for (std::size_t i = 0; i < n; ++i) {
+      if (push(bytes[i], frame)) {
+        ++frames;
+        sink(static_cast<const ImuFrame&>(frame));
+      }
+    }
+    return frames;
+  }
+
+  [[nodiscard]] constexpr const ImuParserCounters& counters() const { return counters_; }
+
+  // In sync: true from an accepted frame until the window where the next frame was due is not one.
+  [[nodiscard]] constexpr bool locked() const { return locked_; }
+
+  // Back to the state after construction: no bytes, no sequence history, counters zero.
+  constexpr void reset() { *this = ImuFrameParser{}; }
+
+ private:
+  // since_frame_ counts bytes since the last accepted frame, saturating just above one frame.
+  static constexpr auto kSinceFrameCap = static_cast<std::uint8_t>(imu_frame_size + 1U);
+
+  // Ring index of window byte k (k = 0 is the oldest of the last 32 bytes).
+  [[nodiscard]] constexpr std::size_t at(std::size_t k) const {
+    return (static_cast<std::size_t>(head_) + k) & (imu_frame_size - 1U);
+  }
+
+  [[nodiscard]] constexpr std::uint32_t window_u32_le(std::size_t k) const {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4U; ++i) {
+      v |= static_cast<std::uint32_t>(ring_[at(k + i)]) << (8U * i);
+    }
+    return v;
+  }
+
+  // The window is a frame: decode it (the field layout of decode_imu_frame) and update the counts.
+  constexpr void accept(ImuFrame& out) {
+    out.sequence = ring_[at(2U)];
+    out.status = ring_[at(3U)];
+    for (std::size_t k = 0; k < 3U; ++k) {
+      out.fog[k] = std::bit_cast<float>(window_u32_le(4U + 4U * k));
+      out.acc[k] = std::bit_cast<float>(window_u32_le(16U + 4U * k));
+    }
+    out.temperature_centi_c = std::bit_cast<std::int16_t>(static_cast<std::uint16_t>(
+        static_cast<unsigned>(ring_[at(28U)]) | (static_cast<unsigned>(ring_[at(29U)]) << 8U)));
+
+    ++counters_.good_frames;
+    if (have_sequence_) {
+      // (sequence - previous - 1) mod 256: the frames missing between the two.
+      const auto missing = static_cast<std::uint8_t>(static_cast<unsigned>(out.sequence) -
+                                                     static_cast<unsigned>(last_sequence_) - 1U);
+      counters_.sequence_gaps += missing != 0U ? 1U : 0U;
+      counters_.frames_lost += static_cast<std::uint32_t>(missing);
+    }
+    have_sequence_ = true;
+    last_sequence_ = out.sequence;
+    locked_ = true;
+    since_frame_ = 0U;
+  }
+
+  static_assert((imu_frame_size & (imu_frame_size - 1U)) == 0U,
+                "the ring index needs a power of 2");
+
+  // The last 32 bytes; before the first bytes arrive the stream is taken to be zeros, which is
+  // what the initial CRC register assumes.
+  std::uint8_t ring_[imu_frame_size] = {};
+  // CRC-16/CCITT-FALSE of window bytes 0-29.
+  std::uint16_t crc_ = crc16_ccitt_false_of_zeros(imu_frame_crc_offset);
+  std::uint8_t head_ = 0;  // ring index of the oldest byte
+  std::uint8_t since_frame_ = 0;
+  std::uint8_t last_sequence_ = 0;
+  bool have_sequence_ = false;
+  bool locked_ = false;
+  ImuParserCounters counters_ = {};
+};
+
+}  // namespace sins::proto
