@@ -1,0 +1,362 @@
+// The 1 ms navigation cycle (docs/nav-cycle.md): the bytes the UART received since the last cycle
+// in, one navigation output frame out. The stages, in order:
+//   1. decode     the streaming parser finds the IMU frames (sins/proto/imu_parser.hpp); their
+//                 binary32 values go into the preset's formats (sins/proto/binary32.hpp);
+//   2. compensate calibration, sensor-to-body axes, size effect (sins/imu/compensation.hpp);
+//   3. filter     the outlier filter (a template parameter; PassThrough has none);
+//   4. step       one navigation step per IMU sample period (sins/nav/navigator.hpp);
+//   5. output     the navigation output frame (sins/proto/nav_frame.hpp);
+//   6. timing     cycles per stage, their maxima, a histogram of whole cycles, overruns.
+//
+// The navigation follows the IMU's own clock, not the cycle's: every sample period gets exactly
+// one step. A sample that arrives steps with its own values. A sample that was lost (a jump in the
+// IMU sequence counter) or that carries a fault (NaN, infinity, a value beyond the sensor range,
+// the sensor-fault bit) steps with the last good sample held, and the output is flagged. Hence the
+// solution depends on the byte stream alone, not on how its bytes were split between cycles or
+// when they arrived: offline processing of the same bytes gives the same bits. A cycle steps over
+// at most max_steps_per_cycle samples; a longer backlog (after a burst of lost frames) is worked
+// off in the next cycles.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+#include "sins/imu/compensation.hpp"
+#include "sins/nav/navigator.hpp"
+#include "sins/nav/state.hpp"
+#include "sins/proto/binary32.hpp"
+#include "sins/proto/imu_frame.hpp"
+#include "sins/proto/imu_parser.hpp"
+#include "sins/proto/nav_frame.hpp"
+#include "sins/scalar/fixed.hpp"
+
+namespace sins::cycle {
+
+// The cycle counter the timing records read: a type with a static cycles() returning a free-running
+// count (the platform's cycle counter, e.g. DWT CYCCNT; a fake one in tests). NoClock reads 0.
+template <class C>
+concept CycleClock = requires {
+  { C::cycles() } -> std::same_as<std::uint32_t>;
+};
+
+struct NoClock {
+  static constexpr std::uint32_t cycles() { return 0U; }
+};
+
+// The outlier-filter stage for a sample type S: PassThrough leaves every sample as it is.
+template <class S>
+struct PassThrough {
+  struct Result {
+    S sample;
+    bool replaced;
+  };
+  constexpr Result filter(const S& s) { return {s, false}; }
+};
+
+enum class Stage : std::uint8_t { decode, compensate, filter, step, output, count };
+inline constexpr std::size_t stage_count = static_cast<std::size_t>(Stage::count);
+
+// Timing records, in counts of the cycle clock.
+struct CycleTiming {
+  std::uint32_t last[stage_count];  // the latest cycle, per stage
+  std::uint32_t max[stage_count];   // the largest per stage since initialize()
+  std::uint32_t last_cycle;         // the latest whole cycle
+  std::uint32_t max_cycle;          // the largest whole cycle
+  // Whole cycles by duration: bucket k holds durations d with 2^(k-1) <= d < 2^k (bucket 0: d = 0),
+  // the last bucket everything from 2^(histogram_buckets - 2) on.
+  static constexpr std::size_t histogram_buckets = 24;
+  std::uint32_t histogram[histogram_buckets];
+  std::uint32_t overruns;  // cycles longer than the budget
+  std::uint32_t cycles;    // cycles run
+};
+
+// What the cycle counted since initialize() (besides the parser's own counters).
+struct CycleCounts {
+  std::uint32_t samples_stepped;  // navigation steps
+  std::uint32_t samples_held;     // steps on the held sample: lost or faulty samples
+  std::uint32_t value_faults;     // frames with a NaN, an infinity or a value beyond range
+  std::uint32_t sensor_faults;    // frames with the sensor-fault bit
+  std::uint32_t spikes_removed;   // samples the outlier filter replaced
+  std::uint32_t samples_skipped;  // lost or faulty before the first good sample: not stepped
+  std::uint32_t empty_cycles;     // cycles in which no sample arrived
+};
+
+// Set-up of a cycle.
+template <class P>
+struct CycleConfig {
+  nav::NavState<P> initial;
+  typename P::time tau_s;
+  nav::VerticalMode vertical;
+  imu::CompensationParameters<P> compensation;
+  std::uint32_t budget_cycles;  // an overrun is a cycle longer than this
+  std::uint8_t max_steps_per_cycle;
+};
+
+template <class P, template <class> class Scheme, template <class> class Filter = PassThrough,
+          CycleClock Clock = NoClock>
+class NavCycle {
+ public:
+  using navigator_type = nav::Navigator<P, Scheme>;
+  using sample_type = typename navigator_type::sample_type;
+  static constexpr bool increments = std::is_same_v<sample_type, nav::IncrementSample<P>>;
+
+  constexpr void initialize(const CycleConfig<P>& config) {
+    navigator_.initialize(config.initial, config.tau_s, config.vertical);
+    compensator_ = imu::Compensator<P>(config.compensation);
+    filter_ = Filter<sample_type>{};
+    parser_.reset();
+    budget_cycles_ = config.budget_cycles;
+    max_steps_ = config.max_steps_per_cycle;
+    timing_ = {};
+    counts_ = {};
+    frames_lost_seen_ = 0U;
+    has_last_sample_ = false;
+    last_raw_ = {};
+    last_imu_sequence_ = 0U;
+    pending_count_ = 0U;
+    output_counter_ = 0U;
+  }
+
+  // One cycle on the bytes received since the last one; writes the navigation output frame.
+  // Returns the number of samples stepped over.
+  constexpr std::uint8_t run(const std::uint8_t* bytes, std::size_t n,
+                             std::uint8_t (&frame_out)[proto::nav_frame_size]) {
+    const std::uint32_t t0 = Clock::cycles();
+    std::uint16_t status = 0U;
+
+    // 1. Decode: every complete frame joins the queue, a sequence gap adds held samples first.
+    const proto::ImuParserCounters before = parser_.counters();
+    for (std::size_t i = 0; i < n; ++i) {
+      proto::ImuFrame frame{};
+      if (parser_.push(bytes[i], frame)) {
+        take_frame(frame, status);
+      }
+    }
+    const proto::ImuParserCounters& after = parser_.counters();
+    if (after.crc_errors != before.crc_errors || after.resyncs != before.resyncs) {
+      status |= proto::NavFrame::status_link_errors;
+    }
+    const std::uint32_t t1 = Clock::cycles();
+
+    // 2-4. Compensate, filter and step, at most max_steps_ samples this cycle.
+    std::uint32_t compensate_cycles = 0U;
+    std::uint32_t filter_cycles = 0U;
+    std::uint32_t step_cycles = 0U;
+    std::uint8_t stepped = 0U;
+    while (stepped < max_steps_ && pending_count_ > 0U) {
+      const std::uint32_t s0 = Clock::cycles();
+      Pending& p = pending_[0];
+      // The lost samples before this frame step first, on the held sample.
+      const bool held = p.held_before > 0U || !p.usable;
+      if (p.held_before > 0U) {
+        --p.held_before;
+      } else {
+        if (p.usable) {
+          last_raw_ = raw_sample(p.frame);
+          has_last_sample_ = true;
+        }
+        last_imu_sequence_ = p.sequence;
+        status |= p.status;
+        pop_pending();
+      }
+      if (held && !has_last_sample_) {
+        ++counts_.samples_skipped;  // nothing to hold before the first good sample
+        continue;
+      }
+      // A held sample is the last good raw sample again, compensated like any other.
+      const sample_type sample = compensate(last_raw_);
+      const std::uint32_t s1 = Clock::cycles();
+      const auto filtered = filter_.filter(sample);
+      if (filtered.replaced) {
+        ++counts_.spikes_removed;
+        status |= proto::NavFrame::status_spike_removed;
+      }
+      const std::uint32_t s2 = Clock::cycles();
+      if (held) {
+        ++counts_.samples_held;
+        status |= proto::NavFrame::status_sample_held;
+      }
+      navigator_.step(filtered.sample);
+      ++counts_.samples_stepped;
+      ++stepped;
+      const std::uint32_t s3 = Clock::cycles();
+      compensate_cycles += s1 - s0;
+      filter_cycles += s2 - s1;
+      step_cycles += s3 - s2;
+    }
+    if (stepped == 0U) {
+      ++counts_.empty_cycles;
+      status |= proto::NavFrame::status_no_new_sample;
+    }
+    const std::uint32_t t2 = Clock::cycles();
+
+    // 5. The output frame.
+    const nav::NavOutputs<P> out = navigator_.outputs();
+    if (out.status != 0U) {
+      status |= proto::NavFrame::status_fixed_overflow;
+    }
+    proto::NavFrame frame{};
+    frame.counter = output_counter_++;
+    frame.status = status;
+    frame.imu_sequence = last_imu_sequence_;
+    frame.samples = stepped;
+    frame.lat_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lat_rad));
+    frame.lon_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lon_rad));
+    frame.h_m = std::bit_cast<double>(proto::binary64_bits_of(out.h_m));
+    frame.v_east_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_east_mps));
+    frame.v_north_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_north_mps));
+    frame.v_up_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_up_mps));
+    frame.heading_rad = std::bit_cast<float>(proto::binary32_bits_of(out.heading_rad));
+    frame.pitch_rad = std::bit_cast<float>(proto::binary32_bits_of(out.pitch_rad));
+    frame.roll_rad = std::bit_cast<float>(proto::binary32_bits_of(out.roll_rad));
+    frame.wander_rad = std::bit_cast<float>(proto::binary32_bits_of(out.wander_rad));
+    proto::encode_nav_frame(frame, frame_out);
+    const std::uint32_t t3 = Clock::cycles();
+
+    // 6. Timing.
+    record(Stage::decode, t1 - t0);
+    record(Stage::compensate, compensate_cycles);
+    record(Stage::filter, filter_cycles);
+    record(Stage::step, step_cycles);
+    record(Stage::output, t3 - t2);
+    record_cycle(t3 - t0);
+    return stepped;
+  }
+
+  [[nodiscard]] constexpr const navigator_type& navigator() const { return navigator_; }
+  [[nodiscard]] constexpr const proto::ImuParserCounters& link_counts() const {
+    return parser_.counters();
+  }
+  [[nodiscard]] constexpr const CycleCounts& counts() const { return counts_; }
+  [[nodiscard]] constexpr const CycleTiming& timing() const { return timing_; }
+  // Samples waiting for a step (a backlog after lost frames or a burst of arrivals).
+  [[nodiscard]] constexpr std::uint32_t backlog() const {
+    std::uint32_t n = 0U;
+    for (std::size_t k = 0; k < pending_count_; ++k) {
+      n += 1U + pending_[k].held_before;
+    }
+    return n;
+  }
+
+ private:
+  // A decoded frame waiting for its step: its values in the preset, or unusable.
+  struct Pending {
+    proto::ImuFrame frame;
+    std::uint32_t held_before;  // lost samples between the previous frame and this one
+    std::uint8_t sequence;
+    std::uint16_t status;
+    bool usable;
+  };
+  static constexpr std::size_t kQueue = 8;
+
+  constexpr void take_frame(const proto::ImuFrame& frame, std::uint16_t& status) {
+    // Lost frames (the parser's gap count grew) become held samples ahead of this one.
+    const std::uint32_t lost = parser_.counters().frames_lost - frames_lost_seen_;
+    frames_lost_seen_ = parser_.counters().frames_lost;
+    Pending p{frame, lost, frame.sequence, 0U, true};
+    if ((frame.status & proto::ImuFrame::status_gyro_saturated) != 0U) {
+      p.status |= proto::NavFrame::status_gyro_saturated;
+    }
+    if ((frame.status & proto::ImuFrame::status_accel_saturated) != 0U) {
+      p.status |= proto::NavFrame::status_accel_saturated;
+    }
+    if ((frame.status & proto::ImuFrame::status_sensor_fault) != 0U) {
+      p.status |= proto::NavFrame::status_sensor_fault;
+      ++counts_.sensor_faults;
+      p.usable = false;
+    }
+    const bool frame_increments = (frame.status & proto::ImuFrame::status_increments) != 0U;
+    if (frame_increments != increments || !values_ok(frame)) {
+      p.status |= proto::NavFrame::status_value_fault;
+      ++counts_.value_faults;
+      p.usable = false;
+    }
+    if (pending_count_ == kQueue) {
+      // The queue is full: its oldest frame is given up and steps as a held sample.
+      const std::uint32_t given_up = pending_[0].held_before + 1U;
+      status |= pending_[0].status | proto::NavFrame::status_sample_held;
+      pop_pending();
+      pending_[0].held_before += given_up;
+    }
+    pending_[pending_count_++] = p;
+  }
+
+  constexpr void pop_pending() {
+    for (std::size_t k = 1; k < pending_count_; ++k) {
+      pending_[k - 1U] = pending_[k];
+    }
+    --pending_count_;
+  }
+
+  // Every value converts into its format without a fault.
+  [[nodiscard]] constexpr bool values_ok(const proto::ImuFrame& f) const {
+    bool ok = true;
+    for (int k = 0; k < 3; ++k) {
+      if constexpr (increments) {
+        ok = ok && proto::from_binary32<typename P::angle>(f.fog[k]).ok() &&
+             proto::from_binary32<typename P::vel>(f.acc[k]).ok();
+      } else {
+        ok = ok && proto::from_binary32<typename P::rate>(f.fog[k]).ok() &&
+             proto::from_binary32<typename P::accel>(f.acc[k]).ok();
+      }
+    }
+    return ok;
+  }
+
+  // The frame's values in the preset's formats (values_ok() has accepted them).
+  using raw_type = std::conditional_t<increments, imu::SensorIncrements<P>, imu::SensorSample<P>>;
+
+  [[nodiscard]] static constexpr raw_type raw_sample(const proto::ImuFrame& f) {
+    using G = std::conditional_t<increments, typename P::angle, typename P::rate>;
+    using A = std::conditional_t<increments, typename P::vel, typename P::accel>;
+    return {{{proto::from_binary32<G>(f.fog[0]).value, proto::from_binary32<G>(f.fog[1]).value,
+              proto::from_binary32<G>(f.fog[2]).value}},
+            {{proto::from_binary32<A>(f.acc[0]).value, proto::from_binary32<A>(f.acc[1]).value,
+              proto::from_binary32<A>(f.acc[2]).value}}};
+  }
+
+  [[nodiscard]] constexpr sample_type compensate(const raw_type& raw) {
+    if constexpr (increments) {
+      return compensator_.compensate_increments(raw);
+    } else {
+      return compensator_.compensate(raw);
+    }
+  }
+
+  constexpr void record(Stage s, std::uint32_t d) {
+    const auto i = static_cast<std::size_t>(s);
+    timing_.last[i] = d;
+    timing_.max[i] = d > timing_.max[i] ? d : timing_.max[i];
+  }
+
+  constexpr void record_cycle(std::uint32_t d) {
+    timing_.last_cycle = d;
+    timing_.max_cycle = d > timing_.max_cycle ? d : timing_.max_cycle;
+    std::size_t bucket = 0;
+    while (bucket + 1U < CycleTiming::histogram_buckets && (d >> bucket) != 0U) {
+      ++bucket;
+    }
+    ++timing_.histogram[bucket];
+    timing_.overruns += d > budget_cycles_ ? 1U : 0U;
+    ++timing_.cycles;
+  }
+
+  navigator_type navigator_{};
+  imu::Compensator<P> compensator_{imu::seed_unit<P>(lit<typename P::time>("0.001"))};
+  Filter<sample_type> filter_{};
+  proto::ImuFrameParser parser_{};
+  Pending pending_[kQueue]{};
+  std::size_t pending_count_ = 0;
+  std::uint32_t frames_lost_seen_ = 0;
+  raw_type last_raw_{};
+  bool has_last_sample_ = false;
+  std::uint8_t last_imu_sequence_ = 0;
+  std::uint16_t output_counter_ = 0;
+  std::uint32_t budget_cycles_ = 0;
+  std::uint8_t max_steps_ = 2;
+  CycleTiming timing_{};
+  CycleCounts counts_{};
+};
+
+}  // namespace sins::cycle

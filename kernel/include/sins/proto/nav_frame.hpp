@@ -1,0 +1,197 @@
+// Navigation output frame v1: the solution of one cycle, 64 bytes (docs/nav-frame.md).
+//
+//   bytes  0-1   sync 0xA5 0x4E
+//   bytes  2-3   output counter, uint16, modulo 65536 (one per cycle)
+//   bytes  4-5   status bits (NavFrame::status_*), uint16
+//   byte   6     sequence counter of the newest IMU frame used
+//   byte   7     IMU samples the navigation stepped over in this cycle (arrived or held)
+//   bytes  8-31  latitude, longitude (rad) and ellipsoidal height (m), binary64
+//   bytes 32-59  V east, north, up (m/s), heading, pitch, roll, wander angle (rad), binary32
+//   bytes 60-61  reserved, 0
+//   bytes 62-63  CRC-16/CCITT-FALSE of bytes 0-61
+// Every multi-byte field is little-endian.
+//
+// The values are converted from each preset's scalars bit-exactly: float and double by the IEEE
+// conversions, fixed point by integer arithmetic only (fixed_to_binary64_bits and
+// fixed_to_binary32_bits, rounded to nearest even), so that the frame's bytes are the same on
+// every target for the same solution.
+#pragma once
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+#include "sins/proto/crc16.hpp"
+#include "sins/scalar/fixed.hpp"
+
+namespace sins::proto {
+
+inline constexpr std::size_t nav_frame_size = 64;
+inline constexpr std::uint8_t nav_frame_sync0 = 0xA5U;
+inline constexpr std::uint8_t nav_frame_sync1 = 0x4EU;
+inline constexpr std::size_t nav_frame_crc_offset = 62;
+
+// One navigation output, as carried by the frame.
+struct NavFrame {
+  // Status bits (bytes 4-5).
+  static constexpr std::uint16_t status_fixed_overflow = 0x0001U;   // a fixed-point value saturated
+  static constexpr std::uint16_t status_gyro_saturated = 0x0002U;   // an IMU frame said so
+  static constexpr std::uint16_t status_accel_saturated = 0x0004U;  // an IMU frame said so
+  static constexpr std::uint16_t status_sensor_fault = 0x0008U;     // an IMU frame said so
+  static constexpr std::uint16_t status_sample_held = 0x0010U;      // a lost sample was replaced
+  static constexpr std::uint16_t status_value_fault = 0x0020U;      // NaN, inf or out of range
+  static constexpr std::uint16_t status_spike_removed = 0x0040U;    // the outlier filter acted
+  static constexpr std::uint16_t status_no_new_sample = 0x0080U;    // nothing arrived this cycle
+  static constexpr std::uint16_t status_link_errors = 0x0100U;      // CRC errors or resyncs
+
+  std::uint16_t counter;
+  std::uint16_t status;
+  std::uint8_t imu_sequence;
+  std::uint8_t samples;
+  double lat_rad;
+  double lon_rad;
+  double h_m;
+  float v_east_mps;
+  float v_north_mps;
+  float v_up_mps;
+  float heading_rad;
+  float pitch_rad;
+  float roll_rad;
+  float wander_rad;
+};
+
+namespace detail {
+
+// raw * 2^-frac_bits as an IEEE pattern with `fraction_bits` fraction bits and `exponent_bits`
+// exponent bits, rounded to nearest even. |raw| < 2^63 and frac_bits <= 63 keep the exponent well
+// inside the normal range of binary32 and binary64.
+template <int FractionBits, int ExponentBits>
+[[nodiscard]] constexpr std::uint64_t fixed_to_ieee_bits(std::int64_t raw, int frac_bits) {
+  if (raw == 0) {
+    return 0U;
+  }
+  // |raw| and the sign, branch-free (exact for the most negative value too).
+  const std::uint64_t sign_mask = std::uint64_t{0} - (static_cast<std::uint64_t>(raw) >> 63U);
+  const std::uint64_t magnitude = (static_cast<std::uint64_t>(raw) ^ sign_mask) - sign_mask;
+  const int lead = 63 - std::countl_zero(magnitude);
+  std::uint64_t significand = 0;
+  int exponent = lead - frac_bits;
+  if (lead <= FractionBits) {
+    significand = magnitude << static_cast<unsigned>(FractionBits - lead);
+  } else {
+    const auto shift = static_cast<unsigned>(lead - FractionBits);
+    const std::uint64_t kept = magnitude >> shift;
+    const std::uint64_t rest = magnitude & ((std::uint64_t{1} << shift) - 1U);
+    const std::uint64_t half = std::uint64_t{1} << (shift - 1U);
+    significand = kept + ((rest > half || (rest == half && (kept & 1U) != 0U)) ? 1U : 0U);
+    if ((significand >> (FractionBits + 1)) != 0U) {  // rounded up to the next power of two
+      significand >>= 1U;
+      ++exponent;
+    }
+  }
+  constexpr int kBias = (1 << (ExponentBits - 1)) - 1;
+  const auto biased = static_cast<std::uint64_t>(exponent + kBias);
+  const std::uint64_t fraction = significand & ((std::uint64_t{1} << FractionBits) - 1U);
+  const std::uint64_t sign = (sign_mask & 1U) << (FractionBits + ExponentBits);
+  return sign | (biased << FractionBits) | fraction;
+}
+
+constexpr void put_le(std::uint8_t (&out)[nav_frame_size], std::size_t at, std::uint64_t v,
+                      std::size_t bytes) {
+  for (std::size_t k = 0; k < bytes; ++k) {
+    out[at + k] = static_cast<std::uint8_t>((v >> (8U * k)) & 0xFFU);
+  }
+}
+
+[[nodiscard]] constexpr std::uint64_t get_le(const std::uint8_t (&in)[nav_frame_size],
+                                             std::size_t at, std::size_t bytes) {
+  std::uint64_t v = 0;
+  for (std::size_t k = 0; k < bytes; ++k) {
+    v |= static_cast<std::uint64_t>(in[at + k]) << (8U * k);
+  }
+  return v;
+}
+
+}  // namespace detail
+
+// The binary64 bit pattern of a fixed-point value, rounded to nearest even (integer arithmetic
+// only). Every Fixed value is a normal binary64 or zero, so only the significand rounds.
+template <FixedPoint T>
+[[nodiscard]] constexpr std::uint64_t fixed_to_binary64_bits(T x) {
+  return detail::fixed_to_ieee_bits<52, 11>(static_cast<std::int64_t>(x.raw()), T::frac_bits);
+}
+
+// The binary32 bit pattern of a fixed-point value, rounded to nearest even once (not through
+// binary64).
+template <FixedPoint T>
+[[nodiscard]] constexpr std::uint32_t fixed_to_binary32_bits(T x) {
+  return static_cast<std::uint32_t>(
+      detail::fixed_to_ieee_bits<23, 8>(static_cast<std::int64_t>(x.raw()), T::frac_bits));
+}
+
+// A preset's scalar as a binary64 or binary32 bit pattern (bit-exact on every target).
+template <class T>
+[[nodiscard]] constexpr std::uint64_t binary64_bits_of(T x) {
+  if constexpr (is_fixed_v<T>) {
+    return fixed_to_binary64_bits(x);
+  } else {
+    return std::bit_cast<std::uint64_t>(static_cast<double>(x));
+  }
+}
+
+template <class T>
+[[nodiscard]] constexpr std::uint32_t binary32_bits_of(T x) {
+  if constexpr (is_fixed_v<T>) {
+    return fixed_to_binary32_bits(x);
+  } else {
+    return std::bit_cast<std::uint32_t>(static_cast<float>(x));
+  }
+}
+
+// The 64 frame bytes, CRC included. All bytes are written.
+constexpr void encode_nav_frame(const NavFrame& f, std::uint8_t (&out)[nav_frame_size]) {
+  out[0] = nav_frame_sync0;
+  out[1] = nav_frame_sync1;
+  detail::put_le(out, 2U, f.counter, 2U);
+  detail::put_le(out, 4U, f.status, 2U);
+  out[6] = f.imu_sequence;
+  out[7] = f.samples;
+  detail::put_le(out, 8U, std::bit_cast<std::uint64_t>(f.lat_rad), 8U);
+  detail::put_le(out, 16U, std::bit_cast<std::uint64_t>(f.lon_rad), 8U);
+  detail::put_le(out, 24U, std::bit_cast<std::uint64_t>(f.h_m), 8U);
+  const float singles[7] = {f.v_east_mps, f.v_north_mps, f.v_up_mps,  f.heading_rad,
+                            f.pitch_rad,  f.roll_rad,    f.wander_rad};
+  for (std::size_t k = 0; k < 7U; ++k) {
+    detail::put_le(out, 32U + 4U * k, std::bit_cast<std::uint32_t>(singles[k]), 4U);
+  }
+  out[60] = 0U;
+  out[61] = 0U;
+  detail::put_le(out, nav_frame_crc_offset, crc16_ccitt_false(out, nav_frame_crc_offset), 2U);
+}
+
+// Frame bytes back to values; false (and `out` untouched) on a wrong sync or CRC.
+[[nodiscard]] constexpr bool decode_nav_frame(const std::uint8_t (&in)[nav_frame_size],
+                                              NavFrame& out) {
+  if (in[0] != nav_frame_sync0 || in[1] != nav_frame_sync1 ||
+      crc16_ccitt_false(in, nav_frame_crc_offset) !=
+          static_cast<std::uint16_t>(detail::get_le(in, nav_frame_crc_offset, 2U))) {
+    return false;
+  }
+  out.counter = static_cast<std::uint16_t>(detail::get_le(in, 2U, 2U));
+  out.status = static_cast<std::uint16_t>(detail::get_le(in, 4U, 2U));
+  out.imu_sequence = in[6];
+  out.samples = in[7];
+  out.lat_rad = std::bit_cast<double>(detail::get_le(in, 8U, 8U));
+  out.lon_rad = std::bit_cast<double>(detail::get_le(in, 16U, 8U));
+  out.h_m = std::bit_cast<double>(detail::get_le(in, 24U, 8U));
+  float* singles[7] = {&out.v_east_mps, &out.v_north_mps, &out.v_up_mps,  &out.heading_rad,
+                       &out.pitch_rad,  &out.roll_rad,    &out.wander_rad};
+  for (std::size_t k = 0; k < 7U; ++k) {
+    *singles[k] =
+        std::bit_cast<float>(static_cast<std::uint32_t>(detail::get_le(in, 32U + 4U * k, 4U)));
+  }
+  return true;
+}
+
+}  // namespace sins::proto
