@@ -1,5 +1,6 @@
-// One golden case: a committed IMU frame stream through the kernel (decode, compensation, one
-// navigation step per frame) for one preset and scheme, written as the golden text that
+// One golden case: a committed IMU frame stream through the kernel's 1 ms cycle
+// (sins/cycle/nav_cycle.hpp: parser, binary32 conversion, compensation, one navigation step per
+// frame, output frame) for one preset and scheme, written as the golden text that
 // tests/golden/*/<preset>-<scheme>.golden commits (docs/determinism.md).
 //
 // The output stream is serialised canonically, never as memory bytes: after every step the state
@@ -21,6 +22,7 @@
 
 #include "crc64.hpp"
 #include "golden_io.hpp"
+#include "sins/cycle/nav_cycle.hpp"
 #include "sins/imu/compensation.hpp"
 #include "sins/nav/navigator.hpp"
 #include "sins/nav/state.hpp"
@@ -353,12 +355,9 @@ void write_outputs(StreamWriter& w, const nav::NavOutputs<P>& o) {
 // error).
 template <class P, template <class> class Scheme>
 [[nodiscard]] int run_case(const InitialState& init, FrameReader& frames, const char* case_name) {
-  using Navigator = nav::Navigator<P, Scheme>;
-  constexpr bool kIncrements =
-      std::is_same_v<typename Navigator::sample_type, nav::IncrementSample<P>>;
+  using Cycle = cycle::NavCycle<P, Scheme>;
   clear_fixed_status();
   const auto tau_s = to_scalar<typename P::time>(1.0 / init.rate_hz);
-  imu::Compensator<P> compensator(imu::seed_unit<P>(tau_s));
   nav::InitialConditions<P> ic{};
   ic.lat_rad = to_scalar<typename P::angle>(init.lat_rad);
   ic.lon_rad = to_scalar<typename P::angle>(init.lon_rad);
@@ -370,8 +369,11 @@ template <class P, template <class> class Scheme>
   ic.heading_rad = to_scalar<typename P::angle>(init.heading_rad);
   ic.pitch_rad = to_scalar<typename P::angle>(init.pitch_rad);
   ic.roll_rad = to_scalar<typename P::angle>(init.roll_rad);
-  static Navigator navigator;  // static: a few hundred bytes off the small bare-metal stack
-  navigator.initialize(nav::initial_state<P>(ic), tau_s, init.vertical);
+  // The on-board cycle, one frame's bytes per cycle. Static: it is a few kilobytes, too much for
+  // the small bare-metal stack.
+  static Cycle nav_cycle;
+  nav_cycle.initialize({nav::initial_state<P>(ic), tau_s, init.vertical, imu::seed_unit<P>(tau_s),
+                        ~std::uint32_t{0}, 1U});
 
   Line head;
   head.text("sins-golden 1").emit();
@@ -379,38 +381,36 @@ template <class P, template <class> class Scheme>
 
   StreamWriter w;
   std::uint8_t bytes[proto::imu_frame_size];
+  std::uint8_t nav_frame[proto::nav_frame_size];
   std::uint64_t m = 0;
   while (frames.next(bytes)) {
     ++m;
-    proto::ImuFrame frame{};
-    const proto::FrameCheck check = proto::decode_imu_frame(bytes, frame);
-    const bool frame_increments = (frame.status & proto::ImuFrame::status_increments) != 0U;
-    if (check != proto::FrameCheck::ok || frame_increments != kIncrements) {
+    if (nav_cycle.run(bytes, sizeof(bytes), nav_frame) != 1U ||
+        nav_cycle.counts().samples_held != 0U) {
+      const auto& link = nav_cycle.link_counts();
       Line err;
-      err.text("frame ").number(m).text(": ");
-      if (check == proto::FrameCheck::bad_sync) {
-        err.text("no sync bytes A5 5A");
-      } else if (check == proto::FrameCheck::bad_crc) {
-        err.text("CRC mismatch");
-      } else {
-        err.text(frame_increments ? "carries increments but the scheme takes rate samples"
-                                  : "carries rate samples but the scheme takes increments");
-      }
-      err.text("; regenerate the inputs with the golden-frames target (docs/determinism.md)");
+      err.text("frame ").number(m).text(": not navigated (");
+      err.text(link.crc_errors != 0U   ? "CRC mismatch"
+               : link.good_frames != m ? "no complete frame with the sync bytes A5 5A"
+               : link.frames_lost != 0U
+                   ? "a gap in the sequence counter"
+                   : "a value fault, or the wrong kind of sample for the scheme");
+      err.text("); regenerate the inputs with the golden-frames target (docs/determinism.md)");
       err.emit_error();
       return 1;
     }
-    if constexpr (kIncrements) {
-      navigator.step(compensator.compensate_increments(
-          {vec3_from<typename P::angle>(frame.fog), vec3_from<typename P::vel>(frame.acc)}));
-    } else {
-      navigator.step(compensator.compensate(
-          {vec3_from<typename P::rate>(frame.fog), vec3_from<typename P::accel>(frame.acc)}));
-    }
+    const nav::NavState<P>& state = nav_cycle.navigator().state();
     w.begin_step(m, is_excerpt_step(m));
-    write_state(w, navigator.state());
+    write_state(w, state);
     if (m % kOutputStride == 0U) {
-      write_outputs(w, navigator.outputs());
+      nav::NavOutputs<P> out = nav::outputs<P>(state);
+      // The cycle has read the fixed-point status into the frame's status bits (bytes 4-5).
+      const unsigned frame_status =
+          static_cast<unsigned>(nav_frame[4]) | (static_cast<unsigned>(nav_frame[5]) << 8U);
+      out.status = (frame_status & proto::NavFrame::status_fixed_overflow) != 0U
+                       ? static_cast<std::uint32_t>(FixedStatus::overflow)
+                       : 0U;
+      write_outputs(w, out);
     }
     if (m % kBlockSteps == 0U) {
       w.end_block(m - kBlockSteps + 1U, m);
