@@ -13,6 +13,7 @@ option(SINS_BUILD_HOST "Build the host tools (accuracy reports, simulator)" ${PR
 option(SINS_BUILD_GOLDEN "Build the golden-output runner and its tests (tests/golden)"
        ${PROJECT_IS_TOP_LEVEL})
 option(SINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SINS_BUILD_FUZZ "Build the libFuzzer target of the IMU frame parser (clang; tests/fuzz)" OFF)
 option(SINS_AUTO_INSTALL_PACKAGES "Install missing Debian packages with apt-get when run as root" ON)
 
 include(SinsEnsurePackages)
@@ -41,6 +42,12 @@ if(SINS_BUILD_TESTS)
 endif()
 if(SINS_BUILD_GOLDEN)
   add_subdirectory(tests/golden)
+endif()
+if(SINS_BUILD_FUZZ)
+  enable_testing()
+  if(NOT SINS_BUILD_TESTS)  # otherwise tests/CMakeLists.txt adds it
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()
 
 if(SINS_BUILD_BENCH)
