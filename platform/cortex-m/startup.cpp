@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "sins/platform/semihosting.hpp"
+
 extern "C" {
 // Defined by mps2_an386.ld.
 extern std::uint32_t __data_start[];
@@ -33,39 +35,16 @@ int sins_program_main(int argc, char** argv) asm("main");
 
 namespace {
 
-// ARM semihosting operations and the reason codes of an exit.
-constexpr std::uint32_t kSysOpen = 0x01U;
-constexpr std::uint32_t kSysWrite = 0x05U;
-constexpr std::uint32_t kSysExit = 0x18U;
-constexpr std::uint32_t kSysGetCmdline = 0x15U;
-constexpr std::uint32_t kSysExitExtended = 0x20U;
-constexpr std::uintptr_t kApplicationExit = 0x20026U;
-constexpr std::uintptr_t kRunTimeErrorUnknown = 0x20023U;
-// SYS_OPEN mode of ":tt" for standard error ("a").
-constexpr std::uintptr_t kModeAppend = 8U;
-
-// One semihosting call: operation in r0, parameter block in r1, result in r0.
-std::uint32_t semihost(std::uint32_t op, const void* block) {
-  std::uint32_t result = 0;
-  asm volatile(
-      "mov r0, %1\n\t"
-      "mov r1, %2\n\t"
-      "bkpt 0xab\n\t"
-      "mov %0, r0"
-      : "=r"(result)
-      : "r"(op), "r"(block)
-      : "r0", "r1", "memory");
-  return result;
-}
+namespace sh = sins::platform::semihosting;
 
 // Ends the emulation with the given status. SYS_EXIT_EXTENDED carries the status; a debugger
 // without it gets SYS_EXIT, which can only tell success from failure.
 [[noreturn]] void exit_with(int status) {
-  const std::uintptr_t block[2] = {kApplicationExit, static_cast<std::uintptr_t>(status)};
-  semihost(kSysExitExtended, block);
+  const std::uintptr_t block[2] = {sh::application_exit, static_cast<std::uintptr_t>(status)};
+  sh::call(sh::sys_exit_extended, block);
   for (;;) {
-    semihost(kSysExit,
-             reinterpret_cast<const void*>(status == 0 ? kApplicationExit : kRunTimeErrorUnknown));
+    sh::call(sh::sys_exit, reinterpret_cast<const void*>(status == 0 ? sh::application_exit
+                                                                     : sh::run_time_error_unknown));
   }
 }
 
@@ -80,13 +59,13 @@ std::size_t length(const char* text) {
 // Writes a message to standard error and exits with the given status.
 [[noreturn]] void fail(const char* message, int status) {
   static const char kTerminal[] = ":tt";
-  const std::uintptr_t open_block[3] = {reinterpret_cast<std::uintptr_t>(kTerminal), kModeAppend,
-                                        sizeof(kTerminal) - 1U};
-  const std::uint32_t handle = semihost(kSysOpen, open_block);
+  const std::uintptr_t open_block[3] = {reinterpret_cast<std::uintptr_t>(kTerminal),
+                                        sh::mode_append, sizeof(kTerminal) - 1U};
+  const std::uint32_t handle = sh::call(sh::sys_open, open_block);
   if (handle != 0xFFFFFFFFU) {
     const std::uintptr_t write_block[3] = {handle, reinterpret_cast<std::uintptr_t>(message),
                                            length(message)};
-    semihost(kSysWrite, write_block);
+    sh::call(sh::sys_write, write_block);
   }
   exit_with(status);
 }
@@ -99,7 +78,7 @@ char* arguments[kMaxArguments + 1];
 
 int split_command_line() {
   std::uintptr_t block[2] = {reinterpret_cast<std::uintptr_t>(command_line), sizeof(command_line)};
-  if (semihost(kSysGetCmdline, block) != 0U || block[1] >= sizeof(command_line)) {
+  if (sh::call(sh::sys_get_cmdline, block) != 0U || block[1] >= sizeof(command_line)) {
     fail("start-up: no semihosting command line, or longer than 1023 bytes\n", 2);
   }
   command_line[block[1]] = '\0';

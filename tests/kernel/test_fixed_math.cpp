@@ -3,6 +3,8 @@
 // of the native and portable 128-bit paths.
 #include <gtest/gtest.h>
 
+#include "sweep_points.hpp"
+
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -50,15 +52,8 @@ static_assert(sm::sincos(Q3_60::from_decimal("1.25")).sin == sm::sin(Q3_60::from
 void expect_sweep_within_bound(const char* function, const char* type) {
   const sa::Case* c = sa::find_case(function, type);
   ASSERT_NE(c, nullptr) << function << " " << type;
-  // Under the sanitizers the sweep checks memory and undefined behaviour, not accuracy (the plain
-  // build sweeps every point): a tenth of the points keeps that run short.
-#if defined(SINS_SANITIZED_BUILD)
-  constexpr auto kPoints = sa::kDefaultPoints / 10U;
-#else
-  constexpr auto kPoints = sa::kDefaultPoints;
-#endif
-  const sa::Result r = c->run(kPoints, sa::kDefaultSeed);
-  EXPECT_GE(r.points, kPoints);
+  const sa::Result r = c->run(sins::test::kSweepPoints, sa::kDefaultSeed);
+  EXPECT_GE(r.points, sins::test::kSweepPoints);
   EXPECT_LE(r.max_error, r.bound) << r.function << "/" << r.type << " worst input "
                                   << r.worst_input;
   EXPECT_LE(r.max_error, 2.0);

@@ -4,7 +4,9 @@
 #include "sins/math/float_math.hpp"
 
 #include <gtest/gtest.h>
+
 #include <mpfr.h>
+#include "sweep_points.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -51,15 +53,8 @@ auto bits(T x) {
 void expect_sweep_within_bound(const char* function, const char* type, const char* variant = "") {
   const sa::Case* c = sa::find_case(function, type, variant);
   ASSERT_NE(c, nullptr) << function << " " << type;
-  // Under the sanitizers the sweep checks memory and undefined behaviour, not accuracy (the plain
-  // build sweeps every point): a tenth of the points keeps that run short.
-#if defined(SINS_SANITIZED_BUILD)
-  constexpr auto kPoints = sa::kDefaultPoints / 10U;
-#else
-  constexpr auto kPoints = sa::kDefaultPoints;
-#endif
-  const sa::Result r = c->run(kPoints, sa::kDefaultSeed);
-  EXPECT_GE(r.points, kPoints);
+  const sa::Result r = c->run(sins::test::kSweepPoints, sa::kDefaultSeed);
+  EXPECT_GE(r.points, sins::test::kSweepPoints);
   EXPECT_LE(r.max_error, r.bound) << r.function << "/" << r.type << " worst input "
                                   << r.worst_input;
   EXPECT_LE(r.mean_error, r.max_error);

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "nav_test_support.hpp"
 #include "sins/cycle/nav_cycle.hpp"
 #include "sins/nav/compensated_scheme.hpp"
 #include "sins/nav/preset.hpp"
@@ -21,14 +22,7 @@ using sins::cycle::NavCycle;
 using sins::proto::ImuFrame;
 using sins::proto::NavFrame;
 
-template <class T>
-T from_host(double x) {
-  if constexpr (sins::is_fixed_v<T>) {
-    return sins::from_double<T>(x);
-  } else {
-    return static_cast<T>(x);
-  }
-}
+using sins::test::from_host;
 
 // A carrier standing still at 55.75 deg: the sensor-axis signals of the seed's unit (Earth rate
 // and gravity, with a slow wobble so that consecutive samples differ), frame m at t = m ms.

@@ -3,35 +3,13 @@
 #include <cstdint>
 
 #include "golden_io.hpp"
+#include "sins/platform/semihosting.hpp"
 
 namespace sins::golden::io {
 
 namespace {
 
-constexpr std::uint32_t kSysOpen = 0x01U;
-constexpr std::uint32_t kSysClose = 0x02U;
-constexpr std::uint32_t kSysWrite = 0x05U;
-constexpr std::uint32_t kSysRead = 0x06U;
-constexpr std::uint32_t kFailed = 0xFFFFFFFFU;
-// SYS_OPEN modes: "rb" for the input files; ":tt" opened "w" is standard output, "a" standard
-// error.
-constexpr std::uintptr_t kModeReadBinary = 1U;
-constexpr std::uintptr_t kModeWrite = 4U;
-constexpr std::uintptr_t kModeAppend = 8U;
-
-// One semihosting call: operation in r0, parameter block in r1, result in r0.
-std::uint32_t semihost(std::uint32_t op, const void* block) {
-  std::uint32_t result = 0;
-  asm volatile(
-      "mov r0, %1\n\t"
-      "mov r1, %2\n\t"
-      "bkpt 0xab\n\t"
-      "mov %0, r0"
-      : "=r"(result)
-      : "r"(op), "r"(block)
-      : "r0", "r1", "memory");
-  return result;
-}
+namespace sh = sins::platform::semihosting;
 
 std::uintptr_t address(const void* p) {
   return reinterpret_cast<std::uintptr_t>(p);
@@ -43,8 +21,8 @@ int open_mode(const char* path, std::uintptr_t mode) {
     ++n;
   }
   const std::uintptr_t block[3] = {address(path), mode, n};
-  const std::uint32_t handle = semihost(kSysOpen, block);
-  return handle == kFailed ? -1 : static_cast<int>(handle);
+  const std::uint32_t handle = sh::call(sh::sys_open, block);
+  return handle == sh::failed ? -1 : static_cast<int>(handle);
 }
 
 // The terminal handles, opened on first use (-1: not yet, or the open failed: nothing written).
@@ -61,7 +39,7 @@ void write_all(int& handle, std::uintptr_t mode, const char* text, std::size_t n
   while (n > 0U) {
     const std::uintptr_t block[3] = {static_cast<std::uintptr_t>(handle), address(text), n};
     // The result is the number of bytes not written.
-    const std::uint32_t left = semihost(kSysWrite, block);
+    const std::uint32_t left = sh::call(sh::sys_write, block);
     if (left >= n) {
       return;
     }
@@ -73,7 +51,7 @@ void write_all(int& handle, std::uintptr_t mode, const char* text, std::size_t n
 }  // namespace
 
 int open_read(const char* path) {
-  return open_mode(path, kModeReadBinary);
+  return open_mode(path, sh::mode_read_binary);
 }
 
 long read(int file, std::uint8_t* buf, std::size_t n) {
@@ -82,7 +60,7 @@ long read(int file, std::uint8_t* buf, std::size_t n) {
   }
   const std::uintptr_t block[3] = {static_cast<std::uintptr_t>(file), address(buf), n};
   // The result is the number of bytes not read: n at the end of the file.
-  const std::uint32_t left = semihost(kSysRead, block);
+  const std::uint32_t left = sh::call(sh::sys_read, block);
   if (left > n) {
     return -1;
   }
@@ -92,16 +70,16 @@ long read(int file, std::uint8_t* buf, std::size_t n) {
 void close(int file) {
   if (file >= 0) {
     const std::uintptr_t block[1] = {static_cast<std::uintptr_t>(file)};
-    semihost(kSysClose, block);
+    sh::call(sh::sys_close, block);
   }
 }
 
 void write_out(const char* text, std::size_t n) {
-  write_all(out_handle, kModeWrite, text, n);
+  write_all(out_handle, sh::mode_write, text, n);
 }
 
 void write_err(const char* text, std::size_t n) {
-  write_all(err_handle, kModeAppend, text, n);
+  write_all(err_handle, sh::mode_append, text, n);
 }
 
 }  // namespace sins::golden::io
