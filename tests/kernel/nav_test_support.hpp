@@ -11,6 +11,7 @@
 #include "sins/nav/seed_scheme.hpp"
 #include "sins/nav/state.hpp"
 #include "sins/scalar/fixed.hpp"
+#include "sins_test/scalars.hpp"
 
 namespace sins::test {
 
@@ -43,25 +44,6 @@ struct Earth {
     return g0 * (1.0 - 2.0 * h / a * (1.0 + f + m - 2.0 * f * s * s) + 3.0 * h * h / (a * a));
   }
 };
-
-// Scalar conversions between double and a preset's types.
-template <class T>
-T from_host(double x) {
-  if constexpr (is_fixed_v<T>) {
-    return sins::from_double<T>(x);
-  } else {
-    return static_cast<T>(x);
-  }
-}
-
-template <class T>
-double to_host(T x) {
-  if constexpr (is_fixed_v<T>) {
-    return sins::to_double(x);
-  } else {
-    return static_cast<double>(x);
-  }
-}
 
 template <class T>
 math::Vec3<T> vec_from_host(const math::Vec3<double>& v) {

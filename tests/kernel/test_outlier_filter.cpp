@@ -132,16 +132,7 @@ std::vector<HostSample> noisy_stream(int n, bool increments, std::uint64_t seed,
   return out;
 }
 
-template <class T>
-bool same_bits(T a, T b) {
-  if constexpr (sins::is_fixed_v<T>) {
-    return a.raw() == b.raw();
-  } else if constexpr (sizeof(T) == 4) {
-    return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-  } else {
-    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-  }
-}
+using sins::test::same_bits;
 
 // The filter for preset P on rate samples (RateSample) or increments (IncrementSample), with the
 // conversions between host samples and the preset's sample form.

@@ -23,6 +23,8 @@
 // the header) and are left out of the figures.
 #include <gtest/gtest.h>
 
+#include "sins_test/scalars.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -192,33 +194,12 @@ void check_same_noise(const Scenario& s, const Streams& st) {
       st.name.c_str(), st.increments ? "increments" : "rates", spikes, st.spike_mismatch, carried);
 }
 
-template <class T>
-bool same_bits(T a, T b) {
-  if constexpr (sins::is_fixed_v<T>) {
-    return a.raw() == b.raw();
-  } else if constexpr (sizeof(T) == 4) {
-    return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-  } else {
-    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-  }
-}
+using sins::test::from_host;
+using sins::test::same_bits;
 
 template <class T>
 double host(T x) {
-  if constexpr (sins::is_fixed_v<T>) {
-    return sins::to_double(x);
-  } else {
-    return static_cast<double>(x);
-  }
-}
-
-template <class T>
-T from_host(double x) {
-  if constexpr (sins::is_fixed_v<T>) {
-    return sins::from_double<T>(x);
-  } else {
-    return static_cast<T>(x);
-  }
+  return sins::test::to_host(x);
 }
 
 template <class T>
