@@ -153,7 +153,7 @@ class NavCycle {
         --p.held_before;
       } else {
         if (p.usable) {
-          last_raw_ = raw_sample(p.frame);
+          last_raw_ = p.raw;
           has_last_sample_ = true;
         }
         last_imu_sequence_ = p.sequence;
@@ -240,9 +240,12 @@ class NavCycle {
   }
 
  private:
+  // The frame's values in the preset's formats: gyro and accelerometer triads, sensor axes.
+  using raw_type = std::conditional_t<increments, imu::SensorIncrements<P>, imu::SensorSample<P>>;
+
   // A decoded frame waiting for its step: its values in the preset, or unusable.
   struct Pending {
-    proto::ImuFrame frame;
+    raw_type raw;
     std::uint32_t held_before;  // lost samples between the previous frame and this one
     std::uint8_t sequence;
     std::uint16_t status;
@@ -254,7 +257,7 @@ class NavCycle {
     // Lost frames (the parser's gap count grew) become held samples ahead of this one.
     const std::uint32_t lost = parser_.counters().frames_lost - frames_lost_seen_;
     frames_lost_seen_ = parser_.counters().frames_lost;
-    Pending p{frame, lost, frame.sequence, 0U, true};
+    Pending p{{}, lost, frame.sequence, 0U, true};
     if ((frame.status & proto::ImuFrame::status_gyro_saturated) != 0U) {
       p.status |= proto::NavFrame::status_gyro_saturated;
     }
@@ -267,7 +270,7 @@ class NavCycle {
       p.usable = false;
     }
     const bool frame_increments = (frame.status & proto::ImuFrame::status_increments) != 0U;
-    if (frame_increments != increments || !values_ok(frame)) {
+    if (frame_increments != increments || !convert(frame, p.raw)) {
       p.status |= proto::NavFrame::status_value_fault;
       ++counts_.value_faults;
       p.usable = false;
@@ -289,31 +292,25 @@ class NavCycle {
     --pending_count_;
   }
 
-  // Every value converts into its format without a fault.
-  [[nodiscard]] constexpr bool values_ok(const proto::ImuFrame& f) const {
-    bool ok = true;
-    for (int k = 0; k < 3; ++k) {
-      if constexpr (increments) {
-        ok = ok && proto::from_binary32<typename P::angle>(f.fog[k]).ok() &&
-             proto::from_binary32<typename P::vel>(f.acc[k]).ok();
-      } else {
-        ok = ok && proto::from_binary32<typename P::rate>(f.fog[k]).ok() &&
-             proto::from_binary32<typename P::accel>(f.acc[k]).ok();
-      }
-    }
-    return ok;
-  }
-
-  // The frame's values in the preset's formats (values_ok() has accepted them).
-  using raw_type = std::conditional_t<increments, imu::SensorIncrements<P>, imu::SensorSample<P>>;
-
-  [[nodiscard]] static constexpr raw_type raw_sample(const proto::ImuFrame& f) {
+  // The frame's six values into the preset's formats, each converted once; false if any is a
+  // fault (NaN, infinity, beyond its format).
+  [[nodiscard]] static constexpr bool convert(const proto::ImuFrame& f, raw_type& out) {
     using G = std::conditional_t<increments, typename P::angle, typename P::rate>;
     using A = std::conditional_t<increments, typename P::vel, typename P::accel>;
-    return {{{proto::from_binary32<G>(f.fog[0]).value, proto::from_binary32<G>(f.fog[1]).value,
-              proto::from_binary32<G>(f.fog[2]).value}},
-            {{proto::from_binary32<A>(f.acc[0]).value, proto::from_binary32<A>(f.acc[1]).value,
-              proto::from_binary32<A>(f.acc[2]).value}}};
+    bool ok = true;
+    for (int k = 0; k < 3; ++k) {
+      const proto::Binary32Value<G> g = proto::from_binary32<G>(f.fog[k]);
+      const proto::Binary32Value<A> a = proto::from_binary32<A>(f.acc[k]);
+      if constexpr (increments) {
+        out.gyro_rad.v[k] = g.value;
+        out.accel_mps.v[k] = a.value;
+      } else {
+        out.gyro_radps.v[k] = g.value;
+        out.accel_mps2.v[k] = a.value;
+      }
+      ok = ok && g.ok() && a.ok();
+    }
+    return ok;
   }
 
   [[nodiscard]] constexpr sample_type compensate(const raw_type& raw) {
