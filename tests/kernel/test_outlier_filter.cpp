@@ -292,7 +292,8 @@ template <class F>
   const Run<F> r = run_filter<F>(spiky);
   for (std::size_t m = 0; m < r.out.size(); ++m) {
     for (int axis = 0; axis < 6; ++axis) {
-      const bool flagged = ((r.replaced[m] >> axis) & 1U) != 0U;
+      const bool flagged =
+          ((static_cast<unsigned>(r.replaced[m]) >> static_cast<unsigned>(axis)) & 1U) != 0U;
       if (spiked[static_cast<std::size_t>(axis)][m]) {
         const double error = F::value(r.out[m], axis) - F::value(clean[m], axis);
         g_worst_error_over_threshold =
@@ -464,14 +465,19 @@ TYPED_TEST(OutlierFilterTest, SimultaneousSpikesOnAllAxesAreRemoved) {
     for (unsigned pattern = 0U; pattern < 64U; ++pattern) {
       std::vector<Spike> spikes;
       for (int axis = 0; axis < 6; ++axis) {
-        spikes.push_back({axis, start, ((pattern >> axis) & 1U) != 0U ? 1.0 : -1.0});
+        spikes.push_back(
+            {axis, start,
+             ((static_cast<unsigned>(pattern) >> static_cast<unsigned>(axis)) & 1U) != 0U ? 1.0
+                                                                                          : -1.0});
       }
       ASSERT_TRUE(spikes_are_removed<F>(
           host, clean, spikes,
           "all axes at " + std::to_string(start) + " pattern " + std::to_string(pattern)));
       for (int axis = 0; axis < 6; ++axis) {
         spikes.push_back(
-            {axis, start + 1 + (axis % 3), ((pattern >> axis) & 1U) != 0U ? -1.0 : 1.0});
+            {axis, start + 1 + (axis % 3),
+             ((static_cast<unsigned>(pattern) >> static_cast<unsigned>(axis)) & 1U) != 0U ? -1.0
+                                                                                          : 1.0});
       }
       ASSERT_TRUE(spikes_are_removed<F>(
           host, clean, spikes,

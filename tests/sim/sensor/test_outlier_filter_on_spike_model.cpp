@@ -165,7 +165,7 @@ void check_same_noise(const Scenario& s, const Streams& st) {
       const auto value = [i](const ImuFrame& f) { return i < 3 ? f.fog[i] : f.acc[i - 3]; };
       const float a = value(st.spiky[m]);
       const float b = value(st.clean[m]);
-      if (((st.spike_axes[m] >> i) & 1U) != 0U) {
+      if (((static_cast<unsigned>(st.spike_axes[m]) >> static_cast<unsigned>(i)) & 1U) != 0U) {
         ++spikes;
       } else if (st.increments) {
         // Each frame is within half an ulp of its carried value; the carries within half an ulp
@@ -289,8 +289,10 @@ std::vector<Figures> measure(const typename F::thresholds_type& thresholds,
     for (int i = 0; i < 6; ++i) {
       Figures& f = triads[i < 3 ? 0U : 1U];
       const double limit = threshold[i < 3 ? 0 : 1];
-      const bool flagged = ((a.replaced >> i) & 1U) != 0U;
-      f.false_alarms += ((b.replaced >> i) & 1U) != 0U ? 1U : 0U;
+      const bool flagged =
+          ((static_cast<unsigned>(a.replaced) >> static_cast<unsigned>(i)) & 1U) != 0U;
+      f.false_alarms +=
+          ((static_cast<unsigned>(b.replaced) >> static_cast<unsigned>(i)) & 1U) != 0U ? 1U : 0U;
       const double error = axis_value(a.sample, i) - axis_value(clean[m], i);
       if (same_axis(spiky[m], clean[m], i)) {
         ++f.clean_inputs;
@@ -371,7 +373,9 @@ void run_rates(const Streams& st, const char* preset) {
         {decode<typename P::rate>(st.clean[m].fog), decode<typename P::accel>(st.clean[m].acc)});
   }
   const auto thresholds = sins::imu::seed_rate_outlier_thresholds<P>();
-  const auto own_raw = [&](std::size_t m, int i) { return ((st.spike_axes[m] >> i) & 1U) != 0U; };
+  const auto own_raw = [&](std::size_t m, int i) {
+    return ((static_cast<unsigned>(st.spike_axes[m]) >> static_cast<unsigned>(i)) & 1U) != 0U;
+  };
   const auto raw =
       measure<sins::imu::SensorRateOutlierFilter<P>>(thresholds, spiky, clean, own_raw);
   print(st, preset, "raw", raw);
@@ -387,7 +391,9 @@ void run_rates(const Streams& st, const char* preset) {
     body_clean.push_back(comp_clean.compensate(clean[m]));
   }
   const auto own_body = [&](std::size_t m, int i) {
-    return ((st.spike_axes[m] >> kSensorAxisOfBodyAxis[i]) & 1U) != 0U;
+    return ((static_cast<unsigned>(st.spike_axes[m]) >>
+             static_cast<unsigned>(kSensorAxisOfBodyAxis[i])) &
+            1U) != 0U;
   };
   const auto body =
       measure<sins::imu::RateOutlierFilter<P>>(thresholds, body_spiky, body_clean, own_body);
@@ -442,7 +448,9 @@ void run_increments(const Streams& st, const char* preset) {
   }
   const auto tau = from_host<typename P::time>(st.tau_s);
   const auto thresholds = sins::imu::seed_increment_outlier_thresholds<P>(tau);
-  const auto own_raw = [&](std::size_t m, int i) { return ((st.spike_axes[m] >> i) & 1U) != 0U; };
+  const auto own_raw = [&](std::size_t m, int i) {
+    return ((static_cast<unsigned>(st.spike_axes[m]) >> static_cast<unsigned>(i)) & 1U) != 0U;
+  };
   const auto raw =
       measure<sins::imu::SensorIncrementOutlierFilter<P>>(thresholds, spiky, clean, own_raw);
   print(st, preset, "raw", raw);
@@ -458,7 +466,9 @@ void run_increments(const Streams& st, const char* preset) {
     body_clean.push_back(comp_clean.compensate_increments(clean[m]));
   }
   const auto own_body = [&](std::size_t m, int i) {
-    return ((st.spike_axes[m] >> kSensorAxisOfBodyAxis[i]) & 1U) != 0U;
+    return ((static_cast<unsigned>(st.spike_axes[m]) >>
+             static_cast<unsigned>(kSensorAxisOfBodyAxis[i])) &
+            1U) != 0U;
   };
   const auto body =
       measure<sins::imu::IncrementOutlierFilter<P>>(thresholds, body_spiky, body_clean, own_body);
