@@ -26,10 +26,11 @@ add_library(sins_app STATIC
   app/src/commands.cpp
   app/src/errors.cpp
   app/src/nav_driver.cpp
-  app/src/plots.cpp)
+  app/src/plots.cpp
+  app/src/realtime.cpp)
 target_include_directories(sins_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
 target_link_libraries(sins_app
-  PUBLIC sins_scenario sins_trajectory sins_sensor sins::kernel fmt::fmt
+  PUBLIC sins_scenario sins_trajectory sins_sensor sins::kernel sins::platform_posix fmt::fmt
   PRIVATE nlohmann_json::nlohmann_json sins_warnings)
 add_executable(sins tools/sins/main.cpp)
 target_link_libraries(sins PRIVATE sins_app CLI11::CLI11 sins_warnings)

@@ -15,3 +15,12 @@ if(SINS_BARE_METAL)
   target_link_options(sins_platform_mps2 INTERFACE
     -T${CMAKE_CURRENT_SOURCE_DIR}/cortex-m/mps2_an386.ld --specs=nano.specs -nostartfiles)
 endif()
+
+# The posix backend (host): CLOCK_MONOTONIC clocks, clock_nanosleep ticks, termios serial ports
+# with a reader and a writer thread. Header-only; openpty() for tests is in glibc's libc (2.34+).
+if(NOT SINS_BARE_METAL AND UNIX)
+  find_package(Threads REQUIRED)
+  add_library(sins_platform_posix INTERFACE)
+  add_library(sins::platform_posix ALIAS sins_platform_posix)
+  target_link_libraries(sins_platform_posix INTERFACE sins::platform Threads::Threads)
+endif()

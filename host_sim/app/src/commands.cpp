@@ -16,7 +16,9 @@
 
 #include "sins_sim/app/errors.hpp"
 #include "sins_sim/app/nav_driver.hpp"
+#include "sins_sim/app/onboard.hpp"
 #include "sins_sim/app/plots.hpp"
+#include "sins_sim/app/realtime.hpp"
 #include "sins_sim/sensor_model.hpp"
 #include "sins_sim/trajectory.hpp"
 
@@ -339,9 +341,41 @@ void simulate_command(const SimulateOptions& options) {
   close_output(truth, truth_path);
 }
 
+OnboardSetup onboard_setup(const Scenario& s, const NavSettings& nav) {
+  OnboardSetup o;
+  o.preset = nav.preset;
+  o.scheme = nav.scheme;
+  o.input = s.imu.output;
+  o.height = nav.height;
+  o.rate_hz = s.rate_hz;
+  o.initial = make_trajectory(s).truth(0.0);
+  o.scenario_name = s.name;
+  return o;
+}
+
+std::vector<std::uint8_t> scenario_frame_bytes(const Scenario& s, bool show_progress) {
+  const Trajectory trajectory = make_trajectory(s);
+  FrameSource source(s, trajectory);
+  const std::uint64_t n = sample_count(s);
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(n * sins::proto::imu_frame_size);
+  Progress progress("simulate " + s.name, n, show_progress);
+  for (std::uint64_t m = 1; m <= n; ++m) {
+    std::uint8_t frame[sins::proto::imu_frame_size];
+    sins::proto::encode_imu_frame(source.frame(m), frame);
+    bytes.insert(bytes.end(), frame, frame + sins::proto::imu_frame_size);
+    progress.update(m);
+  }
+  return bytes;
+}
+
 void navigate_command(const NavigateOptions& options) {
   const Scenario s = load_scenario(options.scenario);
   const NavSettings nav = apply_overrides(s, options.overrides);
+  if (options.nav_frames) {
+    navigate_cycle(options, onboard_setup(s, nav));
+    return;
+  }
   const std::uint64_t stride = output_stride(s, nav);
   const Trajectory trajectory = make_trajectory(s);
   std::ifstream in(options.frames, std::ios::binary);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sins_sim/app/commands.hpp"
+#include "sins_sim/app/realtime.hpp"
 
 namespace {
 
@@ -63,6 +64,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   nav->add_option("-o,--output", navigate.output_dir, "output directory")->required();
   add_nav_overrides(*nav, navigate.overrides);
+  nav->add_flag("--nav-frames", navigate.nav_frames,
+                "run the on-board cycle on the byte stream (faults allowed) and write "
+                "DIR/nav-frames.bin, one navigation output frame per step, and "
+                "DIR/cycle-counts.json");
 
   sins::sim::app::RunOptions run;
   CLI::App* runc = app.add_subcommand(
@@ -92,6 +97,59 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   tab->add_option("--markdown", table.markdown, "the Markdown file to write")->required();
 
+  sins::sim::app::RtOptions rt;
+  CLI::App* rtc = app.add_subcommand(
+      "rt",
+      "run the on-board cycle every 1 ms on a serial port: IMU frames in, navigation frames out");
+  rtc->add_option("--tty", rt.tty, "serial device or pty (e.g. /dev/ttyUSB0, /dev/pts/3)")
+      ->required();
+  rtc->add_option("--baud", rt.baud, "line rate in baud (default 921600)");
+  rtc->add_option("--scenario", rt.scenario, "scenario file: the initial state and [nav]")
+      ->required()
+      ->check(CLI::ExistingFile);
+  add_nav_overrides(*rtc, rt.overrides);
+  rtc->add_option_function<std::string>(
+         "--output", [&rt](const std::string& v) { rt.output = v; },
+         "also write every cycle's navigation frame to FILE")
+      ->type_name("FILE");
+  rtc->add_option_function<std::string>(
+         "--stats", [&rt](const std::string& v) { rt.stats = v; },
+         "write the counters and cycle times as JSON to FILE at the end")
+      ->type_name("FILE.json");
+  rtc->add_option("--duration", rt.duration_s, "stop after this many seconds (default: never)")
+      ->check(CLI::NonNegativeNumber);
+  rtc->add_option("--idle-exit", rt.idle_exit_s,
+                  "stop once no byte arrived for this many seconds after the first")
+      ->check(CLI::NonNegativeNumber);
+
+  sins::sim::app::EmulatorOptions emu;
+  CLI::App* emc = app.add_subcommand(
+      "imu-emulator", "stream a scenario's IMU frames at 1 kHz in real time, with faults");
+  emc->add_option_function<std::string>(
+         "--tty", [&emu](const std::string& v) { emu.tty = v; }, "serial device to write to")
+      ->type_name("DEV");
+  emc->add_option_function<std::string>(
+         "--pty", [&emu](const std::string& v) { emu.pty_link = v; },
+         "make a pty pair, write the path of its far end to FILE, and stream once a receiver "
+         "opened it")
+      ->type_name("FILE");
+  emc->add_option("--baud", emu.baud, "line rate in baud (default 921600)");
+  emc->add_option("--scenario", emu.scenario, "scenario file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  emc->add_option("--faults", emu.faults,
+                  "faults per second, e.g. corrupt=5,drop=5,garbage=2[,garbage-bytes=64][,seed=1]");
+  emc->add_option("--duration", emu.duration_s, "stream only the first SECONDS of the scenario")
+      ->check(CLI::NonNegativeNumber);
+  emc->add_option_function<std::string>(
+         "--record", [&emu](const std::string& v) { emu.record = v; },
+         "write the exact bytes sent to FILE")
+      ->type_name("FILE");
+  emc->add_option_function<std::string>(
+         "--fault-log", [&emu](const std::string& v) { emu.fault_log = v; },
+         "write the faults injected, and the counts a receiver must see, as JSON to FILE")
+      ->type_name("FILE.json");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*sim) {
@@ -103,6 +161,12 @@ int main(int argc, char** argv) {
     } else if (*runc) {
       run.progress = !quiet;
       sins::sim::app::run_command(run);
+    } else if (*rtc) {
+      rt.status = !quiet;
+      sins::sim::app::rt_command(rt);
+    } else if (*emc) {
+      emu.status = !quiet;
+      sins::sim::app::imu_emulator_command(emu);
     } else if (*tab) {
       table.progress = !quiet;
       sins::sim::app::table_command(table);

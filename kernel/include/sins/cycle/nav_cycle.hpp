@@ -2,8 +2,9 @@
 // in, one navigation output frame out. The stages, in order:
 //   1. decode     the streaming parser finds the IMU frames (sins/proto/imu_parser.hpp); their
 //                 binary32 values go into the preset's formats (sins/proto/binary32.hpp);
-//   2. compensate calibration, sensor-to-body axes, size effect (sins/imu/compensation.hpp);
-//   3. filter     the outlier filter (a template parameter; PassThrough has none);
+//   2. filter     the outlier filter on the raw sensor-axis samples (a template parameter;
+//                 PassThrough has none; sins/cycle/onboard.hpp has the seed's);
+//   3. compensate calibration, sensor-to-body axes, size effect (sins/imu/compensation.hpp);
 //   4. step       one navigation step per IMU sample period (sins/nav/navigator.hpp);
 //   5. output     the navigation output frame (sins/proto/nav_frame.hpp);
 //   6. timing     cycles per stage, their maxima, a histogram of whole cycles, overruns.
@@ -16,6 +17,12 @@
 // when they arrived: offline processing of the same bytes gives the same bits. A cycle steps over
 // at most max_steps_per_cycle samples; a longer backlog (after a burst of lost frames) is worked
 // off in the next cycles.
+//
+// The filter runs ahead of the compensation because the size effect differentiates the gyro
+// rates: after it, a gyro spike is spread over four samples of the specific force, which a
+// single-sample test cannot remove cleanly (docs/outlier-filter.md, "Where in the chain"). A
+// filter with a delay of d samples steps the navigation on the sample of d periods before: the
+// first d sample periods are not stepped, and the solution lags the newest frame by d periods.
 #pragma once
 
 #include <cstddef>
@@ -44,17 +51,25 @@ struct NoClock {
   static constexpr std::uint32_t cycles() { return 0U; }
 };
 
-// The outlier-filter stage for a sample type S: PassThrough leaves every sample as it is.
+// The outlier-filter stage for the raw sample type S (imu::SensorSample or imu::SensorIncrements).
+// A filter is constructible from the sample period tau_s and has filter(s) returning {sample,
+// valid, replaced}: the sample to step on, whether it exists yet (false while a delayed filter
+// fills), and a nonzero `replaced` when it removed a spike. PassThrough leaves every sample as it
+// is.
 template <class S>
 struct PassThrough {
   struct Result {
     S sample;
-    bool replaced;
+    bool valid;
+    std::uint8_t replaced;
   };
-  constexpr Result filter(const S& s) { return {s, false}; }
+  constexpr PassThrough() = default;
+  template <class T>
+  constexpr explicit PassThrough(T /*tau_s*/) {}
+  constexpr Result filter(const S& s) { return {s, true, 0U}; }
 };
 
-enum class Stage : std::uint8_t { decode, compensate, filter, step, output, count };
+enum class Stage : std::uint8_t { decode, filter, compensate, step, output, count };
 inline constexpr std::size_t stage_count = static_cast<std::size_t>(Stage::count);
 
 // Timing records, in counts of the cycle clock.
@@ -78,6 +93,7 @@ struct CycleCounts {
   std::uint32_t value_faults;     // frames with a NaN, an infinity or a value beyond range
   std::uint32_t sensor_faults;    // frames with the sensor-fault bit
   std::uint32_t spikes_removed;   // samples the outlier filter replaced
+  std::uint32_t filter_fill;      // sample periods spent filling the filter's delay: not stepped
   std::uint32_t samples_skipped;  // lost or faulty before the first good sample: not stepped
   std::uint32_t empty_cycles;     // cycles in which no sample arrived
 };
@@ -89,7 +105,7 @@ struct CycleConfig {
   typename P::time tau_s;
   nav::VerticalMode vertical;
   imu::CompensationParameters<P> compensation;
-  std::uint32_t budget_cycles;  // an overrun is a cycle longer than this
+  std::uint32_t budget_cycles;  // an overrun is a cycle longer than this (0: none is checked)
   std::uint8_t max_steps_per_cycle;
 };
 
@@ -104,7 +120,7 @@ class NavCycle {
   constexpr void initialize(const CycleConfig<P>& config) {
     navigator_.initialize(config.initial, config.tau_s, config.vertical);
     compensator_ = imu::Compensator<P>(config.compensation);
-    filter_ = Filter<sample_type>{};
+    filter_ = Filter<raw_type>(config.tau_s);
     parser_.reset();
     budget_cycles_ = config.budget_cycles;
     max_steps_ = config.max_steps_per_cycle;
@@ -139,12 +155,12 @@ class NavCycle {
     }
     const std::uint32_t t1 = Clock::cycles();
 
-    // 2-4. Compensate, filter and step, at most max_steps_ samples this cycle.
-    std::uint32_t compensate_cycles = 0U;
+    // 2-4. Filter, compensate and step, at most max_steps_ sample periods this cycle.
     std::uint32_t filter_cycles = 0U;
+    std::uint32_t compensate_cycles = 0U;
     std::uint32_t step_cycles = 0U;
     std::uint8_t stepped = 0U;
-    while (stepped < max_steps_ && pending_count_ > 0U) {
+    for (std::uint8_t period = 0U; period < max_steps_ && pending_count_ > 0U; ++period) {
       const std::uint32_t s0 = Clock::cycles();
       Pending& p = pending_[0];
       // The lost samples before this frame step first, on the held sample.
@@ -164,25 +180,29 @@ class NavCycle {
         ++counts_.samples_skipped;  // nothing to hold before the first good sample
         continue;
       }
-      // A held sample is the last good raw sample again, compensated like any other.
-      const sample_type sample = compensate(last_raw_);
-      const std::uint32_t s1 = Clock::cycles();
-      const auto filtered = filter_.filter(sample);
-      if (filtered.replaced) {
+      // A held sample is the last good raw sample again, filtered and compensated like any other.
+      const auto filtered = filter_.filter(last_raw_);
+      if (filtered.replaced != 0U) {
         ++counts_.spikes_removed;
         status |= proto::NavFrame::status_spike_removed;
       }
-      const std::uint32_t s2 = Clock::cycles();
       if (held) {
         ++counts_.samples_held;
         status |= proto::NavFrame::status_sample_held;
       }
-      navigator_.step(filtered.sample);
+      const std::uint32_t s1 = Clock::cycles();
+      filter_cycles += s1 - s0;
+      if (!filtered.valid) {
+        ++counts_.filter_fill;
+        continue;
+      }
+      const sample_type sample = compensate(filtered.sample);
+      const std::uint32_t s2 = Clock::cycles();
+      navigator_.step(sample);
       ++counts_.samples_stepped;
       ++stepped;
       const std::uint32_t s3 = Clock::cycles();
-      compensate_cycles += s1 - s0;
-      filter_cycles += s2 - s1;
+      compensate_cycles += s2 - s1;
       step_cycles += s3 - s2;
     }
     if (stepped == 0U) {
@@ -335,13 +355,13 @@ class NavCycle {
       ++bucket;
     }
     ++timing_.histogram[bucket];
-    timing_.overruns += d > budget_cycles_ ? 1U : 0U;
+    timing_.overruns += budget_cycles_ != 0U && d > budget_cycles_ ? 1U : 0U;
     ++timing_.cycles;
   }
 
   navigator_type navigator_{};
   imu::Compensator<P> compensator_{imu::seed_unit<P>(lit<typename P::time>("0.001"))};
-  Filter<sample_type> filter_{};
+  Filter<raw_type> filter_{lit<typename P::time>("0.001")};
   proto::ImuFrameParser parser_{};
   Pending pending_[kQueue]{};
   std::size_t pending_count_ = 0;

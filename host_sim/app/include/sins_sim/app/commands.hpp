@@ -8,11 +8,16 @@
 //                                                series, plots
 //   sins table SCENARIO... --markdown F          the largest errors per scenario, preset and
 //                                                scheme
+//   sins navigate FRAMES --nav-frames ...        the on-board cycle offline: DIR/nav-frames.bin
+//   sins rt --tty DEV --scenario S               the on-board cycle in real time on a serial port
+//   sins imu-emulator --tty DEV --scenario S     a scenario's IMU frames in real time, with faults
+//                                                (sins_sim/app/realtime.hpp)
 //
 // Each returns normally or throws std::exception with a message that names the input at fault
 // and what to do; main() prints it and exits with status 1.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -46,6 +51,10 @@ struct NavigateOptions {
   std::filesystem::path scenario;
   std::filesystem::path output_dir;
   NavOverrides overrides;
+  // Run the on-board cycle instead (sins/cycle/onboard.hpp) on any byte stream, faults included:
+  // writes DIR/nav-frames.bin, one navigation output frame per navigation step, and
+  // DIR/cycle-counts.json.
+  bool nav_frames = false;
   bool progress = true;
 };
 
@@ -64,6 +73,9 @@ struct TableOptions {
   std::filesystem::path markdown;
   bool progress = true;
 };
+
+// The scenario's whole IMU frame stream, encoded (IMU frame v1).
+[[nodiscard]] std::vector<std::uint8_t> scenario_frame_bytes(const Scenario& s, bool progress);
 
 void simulate_command(const SimulateOptions& options);
 void navigate_command(const NavigateOptions& options);
