@@ -8,7 +8,8 @@ add_executable(rt_e2e_check rt_e2e_check.cpp)
 target_link_libraries(rt_e2e_check PRIVATE sins::kernel nlohmann_json::nlohmann_json sins_warnings)
 target_include_directories(rt_e2e_check PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
-set(scenario ${PROJECT_SOURCE_DIR}/tests/golden/sar_flight/scenario.toml)
+# The SAR flight example: 10 min of wobble, turns and spikes, so runs up to 600 s are possible.
+set(scenario ${PROJECT_SOURCE_DIR}/examples/sar_flight.toml)
 add_test(NAME rt.pty_clean
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pty_e2e.sh $<TARGET_FILE:sins> $<TARGET_FILE:rt_e2e_check>
           ${scenario} ${CMAKE_CURRENT_BINARY_DIR}/clean ${SINS_PTY_E2E_SECONDS})
