@@ -43,6 +43,15 @@ endif()
 if(SINS_BUILD_GOLDEN)
   add_subdirectory(tests/golden)
 endif()
+# The MPS2 AN386 navigation firmware (firmware/README.md) and its bit-identity tests
+# (tests/firmware): the firmware under qemu in the bare-metal build, the host's per-step
+# reference (`sins navigate --nav-frames`) in the host test build.
+if(SINS_BARE_METAL)
+  add_subdirectory(firmware)
+  add_subdirectory(tests/firmware)
+elseif(SINS_BUILD_TESTS AND SINS_BUILD_HOST)
+  add_subdirectory(tests/firmware)
+endif()
 if(SINS_BUILD_FUZZ)
   enable_testing()
   if(NOT SINS_BUILD_TESTS)  # otherwise tests/CMakeLists.txt adds it

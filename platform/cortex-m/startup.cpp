@@ -27,6 +27,13 @@ void Reset_Handler();
 [[noreturn]] void HardFault_Handler();
 [[noreturn]] void Default_Handler();
 [[noreturn]] void sins_start();
+
+// The handlers a program may define (sins/platform/cortex_m/interrupt_handlers.hpp does, for the
+// cortex_m backend). Weak here and passing on to Default_Handler, so that a program that enables
+// none of these interrupts links without them and an unexpected one still reports itself.
+void SysTick_Handler();
+void UART0RX_IRQHandler();
+void UART0TX_IRQHandler();
 }
 
 // The program's main(), called from here under another name: C++ does not let a program call
@@ -149,36 +156,65 @@ extern "C" [[noreturn]] void Default_Handler() {
   fail("unexpected exception\n", 3);
 }
 
+extern "C" [[gnu::weak]] void SysTick_Handler() {
+  Default_Handler();
+}
+
+extern "C" [[gnu::weak]] void UART0RX_IRQHandler() {
+  Default_Handler();
+}
+
+extern "C" [[gnu::weak]] void UART0TX_IRQHandler() {
+  Default_Handler();
+}
+
 namespace {
 
 using Handler = void (*)();
 
-// The Armv7-M vector table: the initial stack pointer, then the 15 system exceptions. The program
-// enables no interrupts, so no external vectors follow.
+// The Armv7-M vector table (ARM DDI 0403E B1.5.3): the initial stack pointer, the 15 system
+// exceptions, then the 32 external interrupts of the MPS2 AN386 (qemu hw/arm/mps2.c: num-irq 32;
+// UART0 receive on IRQ 0, transmit on IRQ 1). Interrupts a program does not enable go to
+// Default_Handler.
+constexpr std::size_t kExternalInterrupts = 32U;
+
 struct VectorTable {
   void* initial_sp;
   Handler system[15];
+  Handler external[kExternalInterrupts];
 };
 
-[[gnu::used, gnu::section(".isr_vector")]] const VectorTable vector_table = {
-    __stack_top,
-    {
-        Reset_Handler,      // 1 reset
-        Default_Handler,    // 2 NMI
-        HardFault_Handler,  // 3 HardFault
-        Default_Handler,    // 4 MemManage
-        Default_Handler,    // 5 BusFault
-        Default_Handler,    // 6 UsageFault
-        nullptr,            // 7 reserved
-        nullptr,            // 8 reserved
-        nullptr,            // 9 reserved
-        nullptr,            // 10 reserved
-        Default_Handler,    // 11 SVCall
-        Default_Handler,    // 12 DebugMonitor
-        nullptr,            // 13 reserved
-        Default_Handler,    // 14 PendSV
-        Default_Handler,    // 15 SysTick
-    },
-};
+constexpr VectorTable make_vector_table() {
+  VectorTable t = {
+      __stack_top,
+      {
+          Reset_Handler,      // 1 reset
+          Default_Handler,    // 2 NMI
+          HardFault_Handler,  // 3 HardFault
+          Default_Handler,    // 4 MemManage
+          Default_Handler,    // 5 BusFault
+          Default_Handler,    // 6 UsageFault
+          nullptr,            // 7 reserved
+          nullptr,            // 8 reserved
+          nullptr,            // 9 reserved
+          nullptr,            // 10 reserved
+          Default_Handler,    // 11 SVCall
+          Default_Handler,    // 12 DebugMonitor
+          nullptr,            // 13 reserved
+          Default_Handler,    // 14 PendSV
+          SysTick_Handler,    // 15 SysTick
+      },
+      {},
+  };
+  for (Handler& h : t.external) {
+    h = Default_Handler;
+  }
+  t.external[0] = UART0RX_IRQHandler;  // IRQ 0: UART0 receive
+  t.external[1] = UART0TX_IRQHandler;  // IRQ 1: UART0 transmit
+  return t;
+}
+
+[[gnu::used, gnu::section(".isr_vector")]] constinit const VectorTable vector_table =
+    make_vector_table();
 
 }  // namespace

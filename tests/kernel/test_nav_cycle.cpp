@@ -11,6 +11,7 @@
 
 #include "nav_test_support.hpp"
 #include "sins/cycle/nav_cycle.hpp"
+#include "sins/cycle/onboard.hpp"
 #include "sins/nav/compensated_scheme.hpp"
 #include "sins/nav/preset.hpp"
 #include "sins/nav/seed_scheme.hpp"
@@ -270,6 +271,71 @@ TEST(NavCycleTiming, StagesHistogramAndOverrunsAreRecorded) {
   EXPECT_EQ(in_histogram, 2U);
   EXPECT_EQ(t.histogram[6], 1U);  // 49 lies in [32, 64)
   EXPECT_EQ(t.histogram[5], 1U);  // 21 lies in [16, 32)
+}
+
+// The flown cycle filters the raw samples ahead of the compensation, three samples late. On clean
+// data the filter passes every sample bit for bit, so after N steps the state equals that of a
+// cycle without a filter after N steps, though it has taken in three more frames. With a spike, the
+// filter puts the solution back onto the spike-free one, to within the interpolation's error.
+TYPED_TEST(NavCycleTest, TheFlownCycleFiltersAheadOfTheCompensationThreeSamplesLate) {
+  using P = TypeParam;
+  using Onboard = sins::cycle::OnboardNavCycle<P, sins::nav::SeedRates>;
+  std::vector<ImuFrame> frames;
+  for (int m = 1; m <= 1500; ++m) {
+    frames.push_back(stationary_frame(m));
+  }
+  auto cfg = config<P>();
+  cfg.max_steps_per_cycle = sins::cycle::onboard_max_steps_per_cycle;
+  const auto one_frame = [](int) { return std::size_t{32}; };
+
+  Onboard flown;
+  flown.initialize(cfg);
+  const std::vector<NavFrame> flown_out = run_all(flown, stream_of(frames), one_frame);
+  EXPECT_EQ(flown.counts().samples_stepped, 1500U - 3U);
+  EXPECT_EQ(flown.counts().filter_fill, 3U);
+  EXPECT_EQ(flown.counts().spikes_removed, 0U);
+  std::vector<ImuFrame> first(frames.begin(), frames.end() - 3);
+  NavCycle<P, sins::nav::SeedRates> plain;
+  plain.initialize(cfg);
+  (void)run_all(plain, stream_of(first), one_frame);
+  EXPECT_TRUE(same_state(flown.navigator().state(), plain.navigator().state()));
+  // The first three cycles fill the filter: no step, flagged.
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(flown_out[static_cast<std::size_t>(k)].samples, 0U);
+    EXPECT_NE(flown_out[static_cast<std::size_t>(k)].status & NavFrame::status_no_new_sample, 0U);
+  }
+
+  // A spike of 0.05 deg/s on one gyro axis, and of 0.1 m/s^2 on two accelerometer axes.
+  std::vector<ImuFrame> spiked = frames;
+  spiked[700].fog[1] += 8.73e-4F;
+  spiked[900].acc[2] += 0.1F;
+  spiked[1100].acc[1] -= 0.1F;
+  Onboard filtered;
+  filtered.initialize(cfg);
+  const std::vector<NavFrame> filtered_out = run_all(filtered, stream_of(spiked), one_frame);
+  EXPECT_EQ(filtered.counts().spikes_removed, 3U);
+  int flagged = 0;
+  for (const NavFrame& f : filtered_out) {
+    flagged += (f.status & NavFrame::status_spike_removed) != 0U ? 1 : 0;
+  }
+  EXPECT_EQ(flagged, 3);
+  NavCycle<P, sins::nav::SeedRates> unfiltered;
+  unfiltered.initialize(cfg);
+  std::vector<ImuFrame> spiked_first(spiked.begin(), spiked.end() - 3);
+  const std::vector<NavFrame> unfiltered_out =
+      run_all(unfiltered, stream_of(spiked_first), one_frame);
+  // Velocity after the same 1497 steps: the spikes' effect, removed to a small fraction.
+  const NavFrame& c = flown_out.back();
+  const NavFrame& f = filtered_out.back();
+  const NavFrame& u = unfiltered_out.back();
+  const auto dv = [&c](const NavFrame& x) {
+    return std::abs(static_cast<double>(x.v_north_mps) - static_cast<double>(c.v_north_mps)) +
+           std::abs(static_cast<double>(x.v_east_mps) - static_cast<double>(c.v_east_mps));
+  };
+  const double unfiltered_v = dv(u);
+  const double filtered_v = dv(f);
+  EXPECT_GT(unfiltered_v, 5e-5);  // 0.1 m/s^2 for 1 ms, and the tilt of the gyro spike
+  EXPECT_LT(filtered_v, 0.05 * unfiltered_v);
 }
 
 }  // namespace

@@ -31,12 +31,14 @@ template <class Cycle, std::size_t MaxBytesPerCycle = 2U * proto::imu_frame_size
 class RealTimeCycle {
  public:
   static constexpr std::size_t max_bytes_per_cycle = MaxBytesPerCycle;
+  static constexpr std::uint32_t backlog_limit = 2U;
 
   template <PeriodicTick Tick, Uart Port>
   RealTimeCycleResult once(Cycle& cycle, Tick& tick, Port& uart) {
     RealTimeCycleResult r{};
     r.ticks = tick.wait();
-    const std::size_t n = uart.read(bytes_, max_bytes_per_cycle);
+    const std::size_t n =
+        cycle.backlog() < backlog_limit ? uart.read(bytes_, max_bytes_per_cycle) : 0U;
     r.bytes_in = static_cast<std::uint32_t>(n);
     r.stepped = cycle.run(bytes_, n, r.frame);
     r.bytes_out = static_cast<std::uint32_t>(uart.write(r.frame, proto::nav_frame_size));
