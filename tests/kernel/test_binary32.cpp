@@ -361,7 +361,14 @@ TEST(Binary32ToFixed, SensorLimitIsComparedExactlyBeforeRounding) {
 
 TEST(Binary32ToFloat, EveryPatternIsTheIdentityOrAFault) {
   std::uint64_t bad = 0;
-  for (std::uint64_t b = 0; b <= 0xFFFFFFFFU; ++b) {
+#if defined(SINS_SANITIZED_BUILD)
+  // Every 61st pattern (a prime stride: every exponent, both signs, spread mantissas); the plain
+  // build checks all 2^32.
+  constexpr std::uint64_t stride = 61U;
+#else
+  constexpr std::uint64_t stride = 1U;
+#endif
+  for (std::uint64_t b = 0; b <= 0xFFFFFFFFU; b += stride) {
     const auto bits = static_cast<std::uint32_t>(b);
     const bool special = (bits & kPlusInf) == kPlusInf;
     const auto f = from_binary32_bits<float>(bits);
