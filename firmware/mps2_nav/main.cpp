@@ -63,14 +63,6 @@ int fail(const char* what, const char* detail = "") {
   return 1;
 }
 
-bool equal(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
-
 // A decimal number; false if the text is not one or does not fit in 32 bits.
 bool parse_count(const char* text, std::uint32_t& out) {
   std::uint64_t value = 0U;
@@ -104,14 +96,14 @@ int parse_options(int argc, char** argv, Options& o) {
   for (int k = 1; k < argc; ++k) {
     const char* a = argv[k];
     std::uint32_t* value = nullptr;
-    if (equal(a, "--bytes")) {
+    if (sins::golden::equal_text(a, "--bytes")) {
       value = &o.bytes;
       o.bytes_given = true;
-    } else if (equal(a, "--stall-every")) {
+    } else if (sins::golden::equal_text(a, "--stall-every")) {
       value = &o.stall_every_cycles;
-    } else if (equal(a, "--stall-ticks")) {
+    } else if (sins::golden::equal_text(a, "--stall-ticks")) {
       value = &o.stall_ticks;
-    } else if (equal(a, "--idle-ticks")) {
+    } else if (sins::golden::equal_text(a, "--idle-ticks")) {
       value = &o.idle_ticks;
     } else if (a[0] != '-' && o.initial_path == nullptr) {
       o.initial_path = a;
@@ -164,17 +156,7 @@ int read_initial(const char* path, sins::golden::InitialState& init) {
 sins::cycle::CycleConfig<Preset> cycle_config(const sins::golden::InitialState& init) {
   using sins::golden::to_scalar;
   using P = Preset;
-  sins::nav::InitialConditions<P> ic{};
-  ic.lat_rad = to_scalar<typename P::angle>(init.lat_rad);
-  ic.lon_rad = to_scalar<typename P::angle>(init.lon_rad);
-  ic.wander_rad = to_scalar<typename P::angle>(0.0);
-  ic.h_m = to_scalar<typename P::height>(init.h_m);
-  ic.v_east_mps = to_scalar<typename P::vel>(init.v_east_mps);
-  ic.v_north_mps = to_scalar<typename P::vel>(init.v_north_mps);
-  ic.v_up_mps = to_scalar<typename P::vel>(init.v_up_mps);
-  ic.heading_rad = to_scalar<typename P::angle>(init.heading_rad);
-  ic.pitch_rad = to_scalar<typename P::angle>(init.pitch_rad);
-  ic.roll_rad = to_scalar<typename P::angle>(init.roll_rad);
+  const sins::nav::InitialConditions<P> ic = sins::golden::initial_conditions<P>(init);
   const auto tau_s = to_scalar<typename P::time>(1.0 / init.rate_hz);
   return sins::cycle::onboard_cycle_config<P>(sins::nav::initial_state<P>(ic), tau_s, init.vertical,
                                               kBudgetCycles);

@@ -32,13 +32,7 @@ namespace {
 namespace io = sins::golden::io;
 using sins::golden::Line;
 
-bool equal(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
+using sins::golden::equal_text;
 
 int usage() {
   Line err;
@@ -366,11 +360,11 @@ int check(const char* expected_path, const char* frames_path, bool cycle_frames)
 
 // argv[0] is the program (run-qemu.sh passes the ELF's path first; so does a hosted system).
 int main(int argc, char** argv) {
-  if (argc == 4 && equal(argv[1], "steps")) {
+  if (argc == 4 && equal_text(argv[1], "steps")) {
     return write_steps(argv[2], argv[3]);
   }
-  if ((argc == 4 || argc == 5) && equal(argv[1], "check")) {
-    if (argc == 5 && !equal(argv[4], "--cycle-frames")) {
+  if ((argc == 4 || argc == 5) && equal_text(argv[1], "check")) {
+    if (argc == 5 && !equal_text(argv[4], "--cycle-frames")) {
       return usage();
     }
     return check(argv[2], argv[3], argc == 5);

@@ -11,6 +11,7 @@
 #include "sins/nav/preset.hpp"
 #include "sins/nav/seed_scheme.hpp"
 #include "sins/scalar/fixed.hpp"
+#include "sins_sim/app/onboard.hpp"
 
 namespace sins::sim::app {
 
@@ -20,11 +21,7 @@ namespace {
 // double).
 template <class T>
 T to_scalar(double x) {
-  if constexpr (std::is_floating_point_v<T>) {
-    return static_cast<T>(x);
-  } else {
-    return sins::from_double<T>(x);
-  }
+  return to_kernel_scalar<T>(x);
 }
 
 template <class T>
@@ -92,17 +89,7 @@ class KernelImpl final : public NavDriver::Impl {
 
   KernelImpl(const NavDriverConfig& config, const TruthState& initial)
       : compensator_(sins::imu::seed_unit<P>(to_scalar<typename P::time>(1.0 / config.rate_hz))) {
-    sins::nav::InitialConditions<P> ic{};
-    ic.lat_rad = to_scalar<typename P::angle>(initial.lat_rad);
-    ic.lon_rad = to_scalar<typename P::angle>(initial.lon_rad);
-    ic.wander_rad = to_scalar<typename P::angle>(0.0);
-    ic.h_m = to_scalar<typename P::height>(initial.height_m);
-    ic.v_east_mps = to_scalar<typename P::vel>(initial.v_enu_mps.x());
-    ic.v_north_mps = to_scalar<typename P::vel>(initial.v_enu_mps.y());
-    ic.v_up_mps = to_scalar<typename P::vel>(initial.v_enu_mps.z());
-    ic.heading_rad = to_scalar<typename P::angle>(initial.heading_rad);
-    ic.pitch_rad = to_scalar<typename P::angle>(initial.pitch_rad);
-    ic.roll_rad = to_scalar<typename P::angle>(initial.roll_rad);
+    const sins::nav::InitialConditions<P> ic = initial_conditions<P>(initial);
     sins::clear_fixed_status();
     const auto tau_s = to_scalar<typename P::time>(1.0 / config.rate_hz);
     navigator_.initialize(sins::nav::initial_state<P>(ic), tau_s, vertical_mode(config.height));

@@ -410,7 +410,8 @@ void rt_command(const RtOptions& options) {
           {"tx_bytes", uart.tx_bytes},
           {"rx_overruns", uart.rx_overruns},
           {"tx_overruns", uart.tx_overruns},
-          {"tx_flushed", flushed}}},
+          {"tx_flushed", flushed},
+          {"io_error", port.io_error()}}},
         {"cycle_time_ns",
          {{"p50", percentile_ns(cycle_ns, 0.5)},
           {"p99_9", percentile_ns(cycle_ns, 0.999)},
@@ -430,6 +431,9 @@ void rt_command(const RtOptions& options) {
                    percentile_ns(cycle_ns, 0.999) * 1e-3,
                    static_cast<double>(cycle.timing().max_cycle) * 1e-3,
                    static_cast<unsigned long long>(late_ticks), uart.rx_overruns, uart.tx_overruns);
+      if (const std::string error = port.io_error(); !error.empty()) {
+        std::fprintf(stderr, "rt: the serial port stopped: %s\n", error.c_str());
+      }
     }
   });
 }
@@ -593,7 +597,8 @@ void imu_emulator_command(const EmulatorOptions& options) {
   j["uart"] = {{"tx_bytes", uart.tx_bytes},
                {"tx_overruns", uart.tx_overruns},
                {"tx_flushed", flushed},
-               {"rx_bytes", uart.rx_bytes}};
+               {"rx_bytes", uart.rx_bytes},
+               {"io_error", port->io_error()}};
   if (options.fault_log) {
     write_json(*options.fault_log, j);
   }
@@ -609,6 +614,9 @@ void imu_emulator_command(const EmulatorOptions& options) {
                  static_cast<unsigned long long>(log.garbage_bursts),
                  static_cast<unsigned long long>(log.garbage_bytes),
                  static_cast<unsigned long long>(late_ticks), uart.tx_overruns);
+  }
+  if (const std::string error = port->io_error(); !error.empty() && options.status) {
+    std::fprintf(stderr, "imu-emulator: the serial port stopped: %s\n", error.c_str());
   }
   if (uart.tx_overruns != 0U || !flushed) {
     throw std::runtime_error(fmt::format(

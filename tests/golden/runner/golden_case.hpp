@@ -353,11 +353,10 @@ void write_outputs(StreamWriter& w, const nav::NavOutputs<P>& o) {
 // Runs the case and writes its golden text. Returns 0, or 1 after writing to standard error why
 // the stream could not be run (a frame that fails its check, the wrong kind of frame, a read
 // error).
-template <class P, template <class> class Scheme>
-[[nodiscard]] int run_case(const InitialState& init, FrameReader& frames, const char* case_name) {
-  using Cycle = cycle::NavCycle<P, Scheme>;
-  clear_fixed_status();
-  const auto tau_s = to_scalar<typename P::time>(1.0 / init.rate_hz);
+// The start state in the preset's scalars, wander angle 0 (as the host's on-board cycle builds
+// it, host_sim/app/include/sins_sim/app/onboard.hpp).
+template <class P>
+[[nodiscard]] nav::InitialConditions<P> initial_conditions(const InitialState& init) {
   nav::InitialConditions<P> ic{};
   ic.lat_rad = to_scalar<typename P::angle>(init.lat_rad);
   ic.lon_rad = to_scalar<typename P::angle>(init.lon_rad);
@@ -369,6 +368,24 @@ template <class P, template <class> class Scheme>
   ic.heading_rad = to_scalar<typename P::angle>(init.heading_rad);
   ic.pitch_rad = to_scalar<typename P::angle>(init.pitch_rad);
   ic.roll_rad = to_scalar<typename P::angle>(init.roll_rad);
+  return ic;
+}
+
+// Two NUL-terminated strings are equal.
+[[nodiscard]] constexpr bool equal_text(const char* a, const char* b) {
+  while (*a != '\0' && *a == *b) {
+    ++a;
+    ++b;
+  }
+  return *a == *b;
+}
+
+template <class P, template <class> class Scheme>
+[[nodiscard]] int run_case(const InitialState& init, FrameReader& frames, const char* case_name) {
+  using Cycle = cycle::NavCycle<P, Scheme>;
+  clear_fixed_status();
+  const auto tau_s = to_scalar<typename P::time>(1.0 / init.rate_hz);
+  const nav::InitialConditions<P> ic = initial_conditions<P>(init);
   // The on-board cycle, one frame's bytes per cycle. Static: it is a few kilobytes, too much for
   // the small bare-metal stack.
   static Cycle nav_cycle;

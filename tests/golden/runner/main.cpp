@@ -17,13 +17,7 @@ namespace {
 
 using sins::golden::Line;
 
-bool equal(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
+using sins::golden::equal_text;
 
 // dir + "/" + name into out (false if it does not fit).
 bool join(char (&out)[512], const char* dir, const char* name) {
@@ -50,10 +44,10 @@ int fail(const char* what, const char* detail) {
 template <class P>
 int run_preset(const char* scheme, const sins::golden::InitialState& init,
                sins::golden::FrameReader& frames, const char* case_name) {
-  if (equal(scheme, "seed")) {
+  if (equal_text(scheme, "seed")) {
     return sins::golden::run_case<P, sins::nav::SeedRates>(init, frames, case_name);
   }
-  if (equal(scheme, "compensated")) {
+  if (equal_text(scheme, "compensated")) {
     return sins::golden::run_case<P, sins::nav::CompensatedIncrements>(init, frames, case_name);
   }
   return sins::golden::run_case<P, sins::nav::CompensatedRates>(init, frames, case_name);
@@ -71,11 +65,11 @@ int main(int argc, char** argv) {
   const char* dir = argv[1];
   const char* preset = argv[2];
   const char* scheme = argv[3];
-  if (!equal(preset, "f32") && !equal(preset, "f64") && !equal(preset, "q64")) {
+  if (!equal_text(preset, "f32") && !equal_text(preset, "f64") && !equal_text(preset, "q64")) {
     return fail("unknown preset (expected f32, f64 or q64): ", preset);
   }
-  if (!equal(scheme, "seed") && !equal(scheme, "compensated") &&
-      !equal(scheme, "compensated-rates")) {
+  if (!equal_text(scheme, "seed") && !equal_text(scheme, "compensated") &&
+      !equal_text(scheme, "compensated-rates")) {
     return fail("unknown scheme (expected seed, compensated or compensated-rates): ", scheme);
   }
 
@@ -107,7 +101,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (!join(path, dir, equal(scheme, "compensated") ? "increments.bin" : "rates.bin")) {
+  if (!join(path, dir, equal_text(scheme, "compensated") ? "increments.bin" : "rates.bin")) {
     return fail("scenario directory path too long: ", dir);
   }
   const int frame_file = sins::golden::io::open_read(path);
@@ -132,9 +126,9 @@ int main(int argc, char** argv) {
 
   static sins::golden::FrameReader frames(frame_file);
   int rc = 0;
-  if (equal(preset, "f32")) {
+  if (equal_text(preset, "f32")) {
     rc = run_preset<sins::nav::PresetF32>(scheme, init, frames, case_name);
-  } else if (equal(preset, "f64")) {
+  } else if (equal_text(preset, "f64")) {
     rc = run_preset<sins::nav::PresetF64>(scheme, init, frames, case_name);
   } else {
     rc = run_preset<sins::nav::PresetQ64>(scheme, init, frames, case_name);

@@ -53,10 +53,9 @@ inline void check_onboard_setup(const OnboardSetup& s) {
   }
 }
 
-namespace detail {
-
+// A host double to a kernel scalar (host code only: the kernel never converts through double).
 template <class T>
-T onboard_scalar(double x) {
+[[nodiscard]] T to_kernel_scalar(double x) {
   if constexpr (std::is_floating_point_v<T>) {
     return static_cast<T>(x);
   } else {
@@ -64,22 +63,31 @@ T onboard_scalar(double x) {
   }
 }
 
+// A truth state as the navigation's start, wander angle 0.
+template <class P>
+[[nodiscard]] sins::nav::InitialConditions<P> initial_conditions(const TruthState& t) {
+  sins::nav::InitialConditions<P> ic{};
+  ic.lat_rad = to_kernel_scalar<typename P::angle>(t.lat_rad);
+  ic.lon_rad = to_kernel_scalar<typename P::angle>(t.lon_rad);
+  ic.wander_rad = to_kernel_scalar<typename P::angle>(0.0);
+  ic.h_m = to_kernel_scalar<typename P::height>(t.height_m);
+  ic.v_east_mps = to_kernel_scalar<typename P::vel>(t.v_enu_mps.x());
+  ic.v_north_mps = to_kernel_scalar<typename P::vel>(t.v_enu_mps.y());
+  ic.v_up_mps = to_kernel_scalar<typename P::vel>(t.v_enu_mps.z());
+  ic.heading_rad = to_kernel_scalar<typename P::angle>(t.heading_rad);
+  ic.pitch_rad = to_kernel_scalar<typename P::angle>(t.pitch_rad);
+  ic.roll_rad = to_kernel_scalar<typename P::angle>(t.roll_rad);
+  return ic;
+}
+
+namespace detail {
+
 template <class P, template <class> class Scheme, class Clock, class F>
 void run_onboard(const OnboardSetup& s, F&& f) {
   using Cycle = sins::cycle::OnboardNavCycle<P, Scheme, Clock>;
-  sins::nav::InitialConditions<P> ic{};
-  ic.lat_rad = onboard_scalar<typename P::angle>(s.initial.lat_rad);
-  ic.lon_rad = onboard_scalar<typename P::angle>(s.initial.lon_rad);
-  ic.wander_rad = onboard_scalar<typename P::angle>(0.0);
-  ic.h_m = onboard_scalar<typename P::height>(s.initial.height_m);
-  ic.v_east_mps = onboard_scalar<typename P::vel>(s.initial.v_enu_mps.x());
-  ic.v_north_mps = onboard_scalar<typename P::vel>(s.initial.v_enu_mps.y());
-  ic.v_up_mps = onboard_scalar<typename P::vel>(s.initial.v_enu_mps.z());
-  ic.heading_rad = onboard_scalar<typename P::angle>(s.initial.heading_rad);
-  ic.pitch_rad = onboard_scalar<typename P::angle>(s.initial.pitch_rad);
-  ic.roll_rad = onboard_scalar<typename P::angle>(s.initial.roll_rad);
+  const sins::nav::InitialConditions<P> ic = initial_conditions<P>(s.initial);
   sins::clear_fixed_status();
-  const auto tau_s = onboard_scalar<typename P::time>(1.0 / s.rate_hz);
+  const auto tau_s = to_kernel_scalar<typename P::time>(1.0 / s.rate_hz);
   const auto vertical =
       s.height == HeightMode::free ? sins::nav::VerticalMode::free : sins::nav::VerticalMode::fixed;
   auto cycle = std::make_unique<Cycle>();  // a few kilobytes: not on the stack
