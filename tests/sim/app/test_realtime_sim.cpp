@@ -221,3 +221,51 @@ INSTANTIATE_TEST_SUITE_P(Presets, RealTimeOnSimBackend,
                          });
 
 }  // namespace
+
+namespace {
+
+// Runs f and returns the message of the std::exception it throws ("" if none).
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RealTimeCommands, BadInputsNameTheInputAndTheRemedy) {
+  const fs::path scenario = fs::path(SINS_EXAMPLES_DIR) / "stationary_lab.toml";
+
+  sins::sim::app::RtOptions rt;
+  rt.tty = "/dev/sins-no-such-port";
+  rt.scenario = scenario;
+  rt.status = false;
+  const std::string no_port = error_of([&] { sins::sim::app::rt_command(rt); });
+  EXPECT_NE(no_port.find("/dev/sins-no-such-port"), std::string::npos) << no_port;
+
+  rt.overrides.height = "damped";
+  const std::string damped = error_of([&] { sins::sim::app::rt_command(rt); });
+  EXPECT_NE(damped.find("--height fixed"), std::string::npos) << damped;
+
+  sins::sim::app::EmulatorOptions emu;
+  emu.scenario = scenario;
+  emu.status = false;
+  const std::string no_line = error_of([&] { sins::sim::app::imu_emulator_command(emu); });
+  EXPECT_NE(no_line.find("--tty"), std::string::npos) << no_line;
+  EXPECT_NE(no_line.find("--pty"), std::string::npos) << no_line;
+
+  emu.tty = "/dev/sins-no-such-port";
+  for (const char* spec : {"corrupt=abc", "corrupt", "shake=3", "garbage-bytes=0", "drop=400"}) {
+    emu.faults = spec;
+    const std::string bad = error_of([&] { sins::sim::app::imu_emulator_command(emu); });
+    EXPECT_NE(bad.find("--faults"), std::string::npos) << spec << ": " << bad;
+  }
+  emu.faults = "";
+  emu.duration_s = 1e6;
+  const std::string too_long = error_of([&] { sins::sim::app::imu_emulator_command(emu); });
+  EXPECT_NE(too_long.find("--duration"), std::string::npos) << too_long;
+}
+
+}  // namespace
