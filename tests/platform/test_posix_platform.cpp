@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sins/platform/posix/backend.hpp"
+#include "sins_test/errors.hpp"
 
 namespace {
 
@@ -134,13 +135,9 @@ std::vector<std::uint8_t> read_from_port(Port& port, std::size_t n) {
   return bytes;
 }
 
-std::string message_of(const std::function<void()>& open) {
-  try {
-    open();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no error)";
+template <class F>
+std::string message_of(F&& open) {
+  return sins_test::error_of<std::runtime_error>(open);
 }
 
 TEST(PosixClock, NeverDecreases) {

@@ -13,6 +13,7 @@
 #include "sins/platform/sim/fault_injector.hpp"
 #include "sins_sim/app/commands.hpp"
 #include "sins_sim/app/realtime.hpp"
+#include "sins_test/errors.hpp"
 #include "sins_test/nav_steps.hpp"
 
 namespace {
@@ -224,16 +225,7 @@ INSTANTIATE_TEST_SUITE_P(Presets, RealTimeOnSimBackend,
 
 namespace {
 
-// Runs f and returns the message of the std::exception it throws ("" if none).
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using sins_test::error_of;
 
 TEST(RealTimeCommands, BadInputsNameTheInputAndTheRemedy) {
   const fs::path scenario = fs::path(SINS_EXAMPLES_DIR) / "stationary_lab.toml";

@@ -11,6 +11,7 @@
 
 #include "sins_sim/app/commands.hpp"
 #include "sins_sim/app/nav_driver.hpp"
+#include "sins_test/errors.hpp"
 
 namespace {
 
@@ -69,15 +70,7 @@ scheme = "seed"
 height = "fixed"
 )";
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using sins_test::error_of;
 
 TEST(SinsTool, RunWritesReportWithEveryFieldAndSmallErrors) {
   const fs::path dir = scratch_dir("run");

@@ -14,6 +14,7 @@
 #include "sins/nav/preset.hpp"
 #include "sins/proto/imu_frame.hpp"
 #include "sins_sim/sensor_model.hpp"
+#include "sins_test/errors.hpp"
 
 namespace {
 
@@ -547,12 +548,7 @@ TEST(SensorModel, TemperatureAndSequenceFields) {
 // The exception message must name the offending field.
 template <class F>
 std::string message_of(F&& make) {
-  try {
-    make();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no std::invalid_argument thrown)";
+  return sins_test::error_of<std::invalid_argument>(make);
 }
 
 TEST(SensorModel, RejectsInvalidConfigurationNamingTheField) {
