@@ -127,7 +127,7 @@ struct Budget {
   std::uint32_t ceiling;
 };
 inline constexpr Budget m4_budgets[] = {
-    {"f32", 5000U, 9000U}, {"f64", 80000U, 236000U}, {"q64", 20000U, 104000U}};
+    {"f32", 5000U, 9000U}, {"f64", 80000U, 192000U}, {"q64", 20000U, 104000U}};
 
 // Warm-up cycles of one frame: the filter is armed after 7 samples, its output lags 3, and the
 // Adams scheme has its history two steps later.

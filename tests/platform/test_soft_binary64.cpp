@@ -61,6 +61,37 @@ TEST(SoftBinary64, TheCaseTheRunTimeLibraryRoundsWronglyIsCorrectlyRounded) {
   }
 }
 
+// Sums that land exactly on, or one unit beside, a rounding boundary of the result: b is a small
+// multiple of a quarter of a's ulp (ties, carries into the next binade, borrows out of a binade),
+// including the largest finite values, whose carry overflows.
+TEST(SoftBinary64, TiesAndRoundingCarriesMatchTheHardware) {
+  std::mt19937_64 rng(0x5eed0b68U);
+  for (int i = 0; i < 1'000'000; ++i) {
+    const std::uint64_t ea = 60U + rng() % 1987U;
+    // a near the ends of its binade half of the time, where carries and borrows happen.
+    std::uint64_t a = with_exponent(rng, ea);
+    if ((i & 1) != 0) {
+      a = (a & ~sb::kFractionMask) | ((i & 2) != 0 ? sb::kFractionMask - rng() % 4U : rng() % 4U);
+    }
+    const std::uint64_t k = 1U + rng() % 15U;  // b = k * ulp(a) / 4, exact in binary64
+    const int lead = 63 - std::countl_zero(k);
+    const std::uint64_t eb = ea - 54U + static_cast<std::uint64_t>(lead);
+    const std::uint64_t fraction = (k << (52 - lead)) & sb::kFractionMask;
+    const std::uint64_t b = (rng() & sb::kSignBit) | (eb << 52U) | fraction;
+    expect_sum_matches(a, b);
+  }
+  for (const std::uint64_t a :
+       {0x7FEFFFFFFFFFFFFFULL, 0xFFEFFFFFFFFFFFFFULL, 0x7FE0000000000000ULL}) {
+    for (std::uint64_t k = 1; k < 16U; ++k) {
+      const int lead = 63 - std::countl_zero(k);
+      const std::uint64_t eb = 0x7FEU - 54U + static_cast<std::uint64_t>(lead);
+      const std::uint64_t b = (eb << 52U) | ((k << (52 - lead)) & sb::kFractionMask);
+      expect_sum_matches(a, b);
+      expect_sum_matches(a, b ^ sb::kSignBit);
+    }
+  }
+}
+
 TEST(SoftBinary64, SpecialOperandsCancellationAndTheSubnormalRange) {
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -80,8 +80,9 @@ namespace detail {
 
 }  // namespace detail
 
-// a + b for binary64 bit patterns.
-[[nodiscard]] constexpr std::uint64_t add(std::uint64_t a, std::uint64_t b) {
+// a + b for binary64 bit patterns, every operand class: NaN, infinity, zero and subnormal
+// operands and subnormal results. add() takes it for the operands its fast path does not cover.
+[[nodiscard, gnu::noinline]] constexpr std::uint64_t add_any(std::uint64_t a, std::uint64_t b) {
   using detail::exponent_field;
   if (detail::is_nan(a)) {
     return a | kQuietBit;
@@ -146,6 +147,96 @@ namespace detail {
     e -= shift;
   }
   return detail::round_and_pack(sign, e, m);
+}
+
+namespace detail {
+
+// x / 2^d with every bit shifted out ORed into bit 0 ("jamming"), 0 <= d: the result is x / 2^d
+// rounded to odd, so a later rounding at bit 2 or above sees the same value class (below, at or
+// above half way) as it would for the exact quotient.
+[[nodiscard]] constexpr std::uint64_t shift_right_jam(std::uint64_t x, std::uint64_t d) {
+  if (d >= 63U) {
+    return x != 0U ? 1U : 0U;
+  }
+  const std::uint64_t dropped = x << ((64U - d) & 63U);  // d == 0: x itself, which is not dropped
+  return (x >> d) | (d != 0U && dropped != 0U ? 1U : 0U);
+}
+
+}  // namespace detail
+
+// a + b for binary64 bit patterns. Two normal operands take the path below, written for 32-bit
+// processors; a zero, subnormal, infinite or NaN operand goes to add_any. Both round to nearest
+// even and give the same bits.
+//
+// With |a| >= |b|, the significands get the implicit bit at bit 62 and 10 bits below the 53 of the
+// result (s = m 2^10). b's is shifted right by the exponent difference with jamming. Adding gives a
+// value in [2^62, 2^64): one right shift (jamming) brings a carry back to bit 62. Subtracting: for
+// a difference of at most 10 the shift was exact, so a cancellation of any depth is exact and is
+// normalised by the count of leading zeros, down to the subnormal range (a subnormal difference of
+// normal numbers is exact); for a larger difference the result is at least 2^61 and loses at most
+// one bit position, and since s_a is even and the jammed s_b odd when inexact, the difference is
+// still rounded to odd. Rounding to nearest even then looks at the low 10 bits.
+[[nodiscard]] constexpr std::uint64_t add(std::uint64_t a, std::uint64_t b) {
+  const std::uint32_t ea = static_cast<std::uint32_t>(a >> 52U) & 0x7FFU;
+  const std::uint32_t eb = static_cast<std::uint32_t>(b >> 52U) & 0x7FFU;
+  const bool a_normal = ea - 1U < kExponentMax - 1U;  // 1 <= ea <= 2046
+  const bool b_normal = eb - 1U < kExponentMax - 1U;
+  if (!a_normal || !b_normal) {
+    if (a_normal && (b << 1U) == 0U) {
+      return a;  // x + ±0 = x
+    }
+    if (b_normal && (a << 1U) == 0U) {
+      return b;
+    }
+    return add_any(a, b);
+  }
+  std::uint64_t ua = a & ~kSignBit;
+  std::uint64_t ub = b & ~kSignBit;
+  std::uint64_t sign = a & kSignBit;
+  const bool opposite = ((a ^ b) & kSignBit) != 0U;
+  if (ua < ub) {  // the magnitudes of IEEE values order as their bit patterns
+    const std::uint64_t t = ua;
+    ua = ub;
+    ub = t;
+    sign ^= kSignBit & (opposite ? kSignBit : 0U);
+  }
+  const auto e_big = static_cast<std::uint32_t>(ua >> 52U);
+  const auto e_small = static_cast<std::uint32_t>(ub >> 52U);
+  constexpr std::uint64_t kImplicit = std::uint64_t{1} << 52U;
+  const std::uint64_t sa = ((ua & kFractionMask) | kImplicit) << 10U;
+  const std::uint64_t sb =
+      detail::shift_right_jam(((ub & kFractionMask) | kImplicit) << 10U, e_big - e_small);
+  std::uint64_t s = 0;
+  auto e = static_cast<std::int32_t>(e_big);
+  if (!opposite) {
+    s = sa + sb;  // < 2^64: each is below 2^63
+    if ((s >> 63U) != 0U) {
+      s = (s >> 1U) | (s & 1U);
+      ++e;
+    }
+  } else {
+    s = sa - sb;
+    if (s == 0U) {
+      return 0U;  // exact cancellation is +0 when rounding to nearest
+    }
+    int shift = std::countl_zero(s) - 1;  // the leading one to bit 62
+    if (shift >= e) {
+      shift = e - 1;  // a subnormal result: exponent field 0, no implicit bit, no rounding
+    }
+    e -= shift;
+    s <<= static_cast<unsigned>(shift);
+  }
+  const std::uint64_t low = s & 0x3FFU;
+  std::uint64_t m = (s + 0x200U) >> 10U;  // in [2^52, 2^53], or below 2^52 if subnormal
+  if (low == 0x200U) {
+    m &= ~std::uint64_t{1};  // a tie: to even
+  }
+  // The implicit bit adds one to the exponent field, and a rounding carry to 2^53 one more.
+  const std::uint64_t magnitude = (static_cast<std::uint64_t>(e - 1) << 52U) + m;
+  if (magnitude >= (kExponentMax << 52U)) {
+    return sign | (kExponentMax << 52U);  // overflow to infinity
+  }
+  return sign | magnitude;
 }
 
 // a - b.
