@@ -351,6 +351,38 @@ void check_atan2_special() {
   EXPECT_EQ(sm::atan2(L::min(), L::max()), T(0));
 }
 
+// Every entry of atan2's table is atan(j/128) rounded to nearest (head) and the remainder rounded
+// to nearest (tail), against MPFR at 256 bits.
+template <class T>
+void check_atan_table() {
+  using C = sm::detail::TrigConstants<T>;
+  sa::MpfrValue angle(256);
+  sa::MpfrValue remainder(256);
+  for (int j = 0; j <= 128; ++j) {
+    mpfr_set_si(angle.get(), j, MPFR_RNDN);
+    mpfr_div_ui(angle.get(), angle.get(), 128U, MPFR_RNDN);
+    mpfr_atan(angle.get(), angle.get(), MPFR_RNDN);
+    const auto index = static_cast<std::size_t>(j);
+    if constexpr (std::is_same_v<T, float>) {
+      EXPECT_EQ(C::kAtan128Hi[index], mpfr_get_flt(angle.get(), MPFR_RNDN)) << j;
+      mpfr_sub_d(remainder.get(), angle.get(), static_cast<double>(C::kAtan128Hi[index]),
+                 MPFR_RNDN);
+      EXPECT_EQ(C::kAtan128Lo[index], mpfr_get_flt(remainder.get(), MPFR_RNDN)) << j;
+    } else {
+      EXPECT_EQ(C::kAtan128Hi[index], mpfr_get_d(angle.get(), MPFR_RNDN)) << j;
+      mpfr_sub_d(remainder.get(), angle.get(), C::kAtan128Hi[index], MPFR_RNDN);
+      EXPECT_EQ(C::kAtan128Lo[index], mpfr_get_d(remainder.get(), MPFR_RNDN)) << j;
+    }
+  }
+}
+
+TEST(float_math_atan2, TableIsAtanOfJOver128RoundedToNearestFloat) {
+  check_atan_table<float>();
+}
+TEST(float_math_atan2, TableIsAtanOfJOver128RoundedToNearestDouble) {
+  check_atan_table<double>();
+}
+
 TEST(float_math_atan2, SpecialValuesFloat) {
   check_atan2_special<float>();
 }
