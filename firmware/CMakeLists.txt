@@ -2,3 +2,4 @@
 set(SINS_FIRMWARE_PRESETS f32 f64 q64)
 add_subdirectory(mps2_nav)
 add_subdirectory(cycle_cost)
+add_subdirectory(soft_binary64)
