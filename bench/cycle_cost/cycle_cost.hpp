@@ -19,13 +19,16 @@
 //   worst PRESET SCHEME whole=.. case=MOTION/ARRIVAL step_min=.. step_max=.. budget=.. ok|over
 //         ceiling=.. ok|over
 //   noise PRESET SCHEME decode_min=.. decode_max=.. ok|uneven
+//   step PRESET SCHEME constant|operand-dependent ok|varies
 //
-// (the decode stage on the 64-byte arrivals without a frame: garbage, sync storm, failed CRCs).
+// (noise: the decode stage on the 64-byte arrivals without a frame: garbage, sync storm, failed
+// CRCs; step: whether the step must cost the same on every case, Budget::constant_step).
 //
 // The harness checks that each arrival did what it names (steps taken, CRC errors counted, the
 // spike replaced in the measured cycle, the saturating motion saturating a fixed-point preset) and
-// returns nonzero otherwise, when the worst cycle exceeds the ceiling, or when one of those
-// 64-byte arrivals costs more than twice another (a parser that rescans would).
+// returns nonzero otherwise, when the worst cycle exceeds the ceiling, when one of those 64-byte
+// arrivals costs more than twice another (a parser that rescans would), or when a step that must
+// cost the same on every case does not.
 #pragma once
 
 #include <cstddef>
@@ -121,13 +124,16 @@ inline constexpr ArrivalInfo arrivals[] = {
 // The budgets of the whole cycle on the Cortex-M4F, in instructions (docs/timing.md), and the
 // ceiling the tests hold each preset to: the budget once it is met, until then the worst case
 // measured, a little rounded up, so that the cost can only come down.
+// `constant_step`: the navigation step must cost the same on every case (everywhere except the
+// Cortex-M4F's software binary64, whose routines take operand-dependent paths).
 struct Budget {
   const char* preset;
   std::uint32_t whole_cycle;
   std::uint32_t ceiling;
+  bool constant_step = true;
 };
 inline constexpr Budget m4_budgets[] = {
-    {"f32", 5000U, 9000U}, {"f64", 80000U, 192000U}, {"q64", 20000U, 104000U}};
+    {"f32", 5000U, 8700U}, {"f64", 80000U, 126000U, false}, {"q64", 20000U, 88000U}};
 
 // Warm-up cycles of one frame: the filter is armed after 7 samples, its output lags 3, and the
 // Adams scheme has its history two steps later.
@@ -175,7 +181,11 @@ class CostRun {
     line.text("noise ").text(preset_).text(" ").text(scheme_).text(" decode_min=");
     line.number(noise_decode_min_).text(" decode_max=").number(noise_decode_max_);
     line.text(rescans ? " uneven" : " ok").emit();
-    return rc | (over ? 1 : 0) | (rescans ? 1 : 0);
+    const bool uneven_step = budget_.constant_step && step_min_ != step_max_;
+    line.text("step ").text(preset_).text(" ").text(scheme_);
+    line.text(budget_.constant_step ? " constant" : " operand-dependent");
+    line.text(uneven_step ? " varies" : " ok").emit();
+    return rc | (over ? 1 : 0) | (rescans ? 1 : 0) | (uneven_step ? 1 : 0);
   }
 
  private:

@@ -240,6 +240,39 @@ template <class I, class W>
   using u64 = std::uint64_t;
   const auto ua = static_cast<u64>(a);
   const auto ub = static_cast<u64>(b);
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+  // Armv7E-M (Cortex-M4/M7): the same product with UMULL and UMAAL, which add two 32-bit words
+  // to a 32 x 32 -> 64 product without a carry out ((2^32 - 1)^2 + 2 (2^32 - 1) = 2^64 - 1):
+  //   w1:w0 = a0 b0;  w3:w2 = a0 b1;  w2:w1 = a1 b0 + w1 + w2;  w3:w2 = a1 b1 + w2 + w3,
+  // then the sign correction on the high words. Bit for bit the portable result below.
+  if (!std::is_constant_evaluated()) {
+    const auto a0 = static_cast<std::uint32_t>(ua);
+    const auto a1 = static_cast<std::uint32_t>(ua >> 32U);
+    const auto b0 = static_cast<std::uint32_t>(ub);
+    const auto b1 = static_cast<std::uint32_t>(ub >> 32U);
+    std::uint32_t w0 = 0;
+    std::uint32_t w1 = 0;
+    std::uint32_t w2 = 0;
+    std::uint32_t w3 = 0;
+    std::uint32_t t = 0;
+    asm("umull %[w0], %[w1], %[a0], %[b0]\n\t"
+        "umull %[w2], %[w3], %[a0], %[b1]\n\t"
+        "umaal %[w1], %[w2], %[a1], %[b0]\n\t"
+        "umaal %[w2], %[w3], %[a1], %[b1]\n\t"
+        "and   %[t], %[b0], %[a1], asr #31\n\t"
+        "subs  %[w2], %[w2], %[t]\n\t"
+        "and   %[t], %[b1], %[a1], asr #31\n\t"
+        "sbc   %[w3], %[w3], %[t]\n\t"
+        "and   %[t], %[a0], %[b1], asr #31\n\t"
+        "subs  %[w2], %[w2], %[t]\n\t"
+        "and   %[t], %[a1], %[b1], asr #31\n\t"
+        "sbc   %[w3], %[w3], %[t]"
+        : [w0] "=&r"(w0), [w1] "=&r"(w1), [w2] "=&r"(w2), [w3] "=&r"(w3), [t] "=&r"(t)
+        : [a0] "r"(a0), [a1] "r"(a1), [b0] "r"(b0), [b1] "r"(b1)
+        : "cc");
+    return {(static_cast<u64>(w3) << 32U) | w2, (static_cast<u64>(w1) << 32U) | w0};
+  }
+#endif
   U128 p = wide_mul<U128>(ua, ub);
   p.hi = p.hi - (ub & sign_word(ua)) - (ua & sign_word(ub));
   return p;
@@ -278,6 +311,24 @@ template <class Overflow>
   if constexpr (Overflow::saturates) {
     constexpr u64 kMaxPositive = static_cast<u64>(std::numeric_limits<std::int64_t>::max());
     const u64 bound = kMaxPositive + static_cast<u64>(toward_negative);
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+    // Two conditional moves in an IT block: fewer instructions than select_bits' masks, and,
+    // unlike a conditional expression left to the compiler, never a branch.
+    if (!std::is_constant_evaluated()) {
+      auto lo = static_cast<std::uint32_t>(q.lo);
+      auto hi = static_cast<std::uint32_t>(q.lo >> 32U);
+      asm("cmp   %[overflow], #0\n\t"
+          "itt   ne\n\t"
+          "movne %[lo], %[bound_lo]\n\t"
+          "movne %[hi], %[bound_hi]"
+          : [lo] "+r"(lo), [hi] "+r"(hi)
+          : [overflow] "r"(static_cast<std::uint32_t>(overflow)),
+            [bound_lo] "r"(static_cast<std::uint32_t>(bound)),
+            [bound_hi] "r"(static_cast<std::uint32_t>(bound >> 32U))
+          : "cc");
+      return static_cast<std::int64_t>((static_cast<u64>(hi) << 32U) | lo);
+    }
+#endif
     return static_cast<std::int64_t>(select_bits(overflow, bound, q.lo));
   } else {
     return static_cast<std::int64_t>(q.lo);
