@@ -710,8 +710,9 @@ void method_section(std::string& o, const Inputs& in, const Axes& a) {
                  "run. The tests `cycle_cost.host.{{{}}}` (`test` workflow) and "
                  "`cycle_cost.m4.{{{}}}` (`cortex-m4` workflow) run the same programs. They fail "
                  "when the counter is not exact, when a case does not do what it names, or when "
-                 "the worst whole cycle of a scheme exceeds the preset's ceiling; the host test "
-                 "also requires the step to cost the same on every case.\n\n",
+                 "the worst whole cycle of a scheme exceeds the preset's ceiling, or when the "
+                 "step does not cost the same on every case (required everywhere except the "
+                 "Cortex-M4F's f64).\n\n",
                  join(a.presets, ","), join(a.presets, ","));
 
   fmt::format_to(std::back_inserter(o), "### Stages\n\n");
@@ -899,22 +900,24 @@ void budget_section(std::string& o, const Inputs& in, const Axes& a) {
        "two steps per cycle (`docs/nav-cycle.md`). What each preset still spends, by the tables "
        "above:\n\n"
        "- **f32**: the two steps, the filter and the compensation twice, the byte-by-byte hunt "
-       "for the frame after a failed one, and the output stage, whose six inverse trigonometric "
-       "functions are faithfully rounded in double-word binary32 arithmetic "
-       "(`docs/math-accuracy.md`).\n"
-       "- **f64**: the output stage, whose inverse trigonometric functions run in software "
-       "binary64 (the latitude and longitude are binary64 in the frame; the four angles are "
-       "binary32), and the step, whose binary64 additions and multiplications are software "
-       "routines on a single-precision FPU (`platform/include/sins/platform/soft_binary64.hpp`).\n"
+       "for the frame after a failed one, and the output stage, whose six atan2 (a quotient, a "
+       "table of atan(j/128) and a short series; `docs/math-accuracy.md`) and one sincos run in "
+       "binary32.\n"
+       "- **f64**: the step and the output stage. Their binary64 arithmetic runs in software on "
+       "the single-precision FPU: the addition in Thumb-2 assembly "
+       "(`platform/cortex-m/aeabi_binary64.cpp`), the multiplication and division from the "
+       "run-time library, the square root in integer arithmetic. The frame's latitude and "
+       "longitude are binary64, so their atan2 cannot drop to binary32.\n"
        "- **q64**: the step and the compensation, which are products of 64-bit fixed-point "
-       "numbers, each an exact 128-bit product from four 32-bit multiplications, rounded once "
-       "and saturated (`kernel/include/sins/scalar/fixed.hpp`).\n\n"
+       "numbers: on the Cortex-M4F an exact 128-bit product from UMULL and UMAAL, rounded once "
+       "and saturated, in assembly (`kernel/include/sins/scalar/fixed.hpp`), each about 35 "
+       "instructions and a few hundred of them per step.\n\n"
        "Meeting the budgets takes changes of design rather than of code generation: an output "
        "frame computed at a lower rate or spread over the cycles between frames, angles computed "
        "in the precision the frame carries, fewer products per step (shared terms, first-order "
-       "updates where the error analysis allows them), and a cheaper rounding for the "
-       "fixed-point products. Each changes results, so each comes with its accuracy figures and "
-       "an explicit update of the references.\n\n";
+       "updates where the error analysis allows them), and a fixed-point format with 32-bit "
+       "words where the range analysis allows one. Each changes results, so each comes with its "
+       "accuracy figures and an explicit update of the references.\n\n";
 }
 
 void estimate_section(std::string& o, const Inputs& in, const Axes& a) {
