@@ -342,8 +342,9 @@ template <class Overflow>
                                                                         std::int64_t b,
                                                                         unsigned shift) {
 #if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
-  // Armv7E-M, saturating, 32 < shift < 64 (every q64 product): product, rounding, shift, overflow
-  // test and saturation in one block, in 32-bit words w3:w2:w1:w0, with k = shift - 32:
+  // Armv7E-M, saturating, 32 < shift < 64 (every q64 product): after signed_wide_mul's product,
+  // rounding, shift, overflow test and saturation in one block, in 32-bit words w3:w2:w1:w0, with
+  // k = shift - 32:
   //   round: add 2^(shift-1) - 1 + b, b = bit k of w1 (sar_round_even's rule): 2^(k-1) - 1 to
   //          w1 and 2^32 - 1 + b to w0, whose carry is (w0 != 0 or b = 1);
   //   shift: lo = w1 >> k | w2 << (32 - k), hi = w2 >> k | w3 << (32 - k);
@@ -351,56 +352,44 @@ template <class Overflow>
   // The same bits as the portable form below, with shifts by registers (no immediates needed).
   if constexpr (Overflow::saturates) {
     if (!std::is_constant_evaluated() && shift > 32U && shift < 64U) {
-      auto a0 = static_cast<std::uint32_t>(static_cast<std::uint64_t>(a));
-      auto a1 = static_cast<std::uint32_t>(static_cast<std::uint64_t>(a) >> 32U);
-      auto b0 = static_cast<std::uint32_t>(static_cast<std::uint64_t>(b));
-      auto b1 = static_cast<std::uint32_t>(static_cast<std::uint64_t>(b) >> 32U);
+      const U128 p = signed_wide_mul(a, b);
+      auto w0 = static_cast<std::uint32_t>(p.lo);
+      auto w1 = static_cast<std::uint32_t>(p.lo >> 32U);
+      auto w2 = static_cast<std::uint32_t>(p.hi);
+      auto w3 = static_cast<std::uint32_t>(p.hi >> 32U);
       const std::uint32_t k = shift - 32U;
       const std::uint32_t k_complement = 32U - k;
       const std::uint32_t half_minus_one = (std::uint32_t{1} << (k - 1U)) - 1U;
-      std::uint32_t w0 = 0;
-      std::uint32_t w1 = 0;
-      std::uint32_t w2 = 0;
-      std::uint32_t w3 = 0;
-      asm("umull %[w0], %[w1], %[a0], %[b0]\n\t"
-          "umull %[w2], %[w3], %[a0], %[b1]\n\t"
-          "umaal %[w1], %[w2], %[a1], %[b0]\n\t"
-          "umaal %[w2], %[w3], %[a1], %[b1]\n\t"
-          "and   %[b0], %[b0], %[a1], asr #31\n\t"
-          "subs  %[w2], %[w2], %[b0]\n\t"
-          "and   %[b0], %[b1], %[a1], asr #31\n\t"
-          "sbc   %[w3], %[w3], %[b0]\n\t"
-          "and   %[b0], %[a0], %[b1], asr #31\n\t"
-          "subs  %[w2], %[w2], %[b0]\n\t"
-          "and   %[b0], %[a1], %[b1], asr #31\n\t"
-          "sbc   %[w3], %[w3], %[b0]\n\t"
-          "lsr   %[a0], %[w1], %[k]\n\t"
-          "and   %[a0], %[a0], #1\n\t"
-          "orr   %[a0], %[a0], %[w0]\n\t"
-          "cmp   %[a0], #1\n\t"
+      std::uint32_t t = 0;
+      std::uint32_t sign = 0;
+      std::uint32_t overflow = 0;
+      asm("lsr   %[t], %[w1], %[k]\n\t"
+          "and   %[t], %[t], #1\n\t"
+          "orr   %[t], %[t], %[w0]\n\t"
+          "cmp   %[t], #1\n\t"
           "adcs  %[w1], %[w1], %[hm1]\n\t"
           "adcs  %[w2], %[w2], #0\n\t"
           "adc   %[w3], %[w3], #0\n\t"
           "lsr   %[w1], %[w1], %[k]\n\t"
-          "lsl   %[a0], %[w2], %[nk]\n\t"
-          "orr   %[w1], %[w1], %[a0]\n\t"
+          "lsl   %[t], %[w2], %[nk]\n\t"
+          "orr   %[w1], %[w1], %[t]\n\t"
           "lsr   %[w2], %[w2], %[k]\n\t"
-          "lsl   %[a0], %[w3], %[nk]\n\t"
-          "orr   %[w2], %[w2], %[a0]\n\t"
-          "asr   %[a1], %[w3], #31\n\t"
-          "asr   %[a0], %[w3], %[k]\n\t"
-          "mov   %[b0], #0\n\t"
-          "cmp   %[a0], %[w2], asr #31\n\t"
+          "lsl   %[t], %[w3], %[nk]\n\t"
+          "orr   %[w2], %[w2], %[t]\n\t"
+          "asr   %[sign], %[w3], #31\n\t"
+          "asr   %[t], %[w3], %[k]\n\t"
+          "mov   %[overflow], #0\n\t"
+          "cmp   %[t], %[w2], asr #31\n\t"
           "itttt ne\n\t"
-          "mvnne %[w1], %[a1]\n\t"
-          "eorne %[w2], %[a1], #0x80000000\n\t"
+          "mvnne %[w1], %[sign]\n\t"
+          "eorne %[w2], %[sign], #0x80000000\n\t"
           "mvnne %[w2], %[w2]\n\t"
-          "movne %[b0], #1"
-          : [w0] "=&r"(w0), [w1] "=&r"(w1), [w2] "=&r"(w2), [w3] "=&r"(w3), [a0] "+r"(a0),
-            [a1] "+r"(a1), [b0] "+r"(b0), [b1] "+r"(b1)
-          : [k] "r"(k), [nk] "r"(k_complement), [hm1] "r"(half_minus_one)
+          "movne %[overflow], #1"
+          : [w1] "+r"(w1), [w2] "+r"(w2), [w3] "+r"(w3), [t] "=&r"(t), [sign] "=&r"(sign),
+            [overflow] "=&r"(overflow)
+          : [w0] "r"(w0), [k] "r"(k), [nk] "r"(k_complement), [hm1] "r"(half_minus_one)
           : "cc");
-      record_fixed_status(b0 != 0U, FixedStatus::overflow);
+      record_fixed_status(overflow != 0U, FixedStatus::overflow);
       return static_cast<std::int64_t>((static_cast<std::uint64_t>(w2) << 32U) | w1);
     }
   }
