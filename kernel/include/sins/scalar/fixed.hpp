@@ -321,7 +321,7 @@ template <class Overflow>
           "itt   ne\n\t"
           "movne %[lo], %[bound_lo]\n\t"
           "movne %[hi], %[bound_hi]"
-          : [lo] "+r"(lo), [hi] "+r"(hi)
+          : [lo] "+&r"(lo), [hi] "+&r"(hi)
           : [overflow] "r"(static_cast<std::uint32_t>(overflow)),
             [bound_lo] "r"(static_cast<std::uint32_t>(bound)),
             [bound_hi] "r"(static_cast<std::uint32_t>(bound >> 32U))
@@ -385,7 +385,7 @@ template <class Overflow>
           "eorne %[w2], %[sign], #0x80000000\n\t"
           "mvnne %[w2], %[w2]\n\t"
           "movne %[overflow], #1"
-          : [w1] "+r"(w1), [w2] "+r"(w2), [w3] "+r"(w3), [t] "=&r"(t), [sign] "=&r"(sign),
+          : [w1] "+&r"(w1), [w2] "+&r"(w2), [w3] "+&r"(w3), [t] "=&r"(t), [sign] "=&r"(sign),
             [overflow] "=&r"(overflow)
           : [w0] "r"(w0), [k] "r"(k), [nk] "r"(k_complement), [hm1] "r"(half_minus_one)
           : "cc");
