@@ -13,8 +13,13 @@ namespace d = sins::detail;
 namespace {
 
 // The portable form: four 32 x 32 products (wide_mul), the sign correction, sar_round_even and
-// the saturating narrowing with select_bits.
-std::int64_t portable_product(std::int64_t a, std::int64_t b, unsigned shift) {
+// the saturating narrowing with select_bits; and whether it saturated.
+struct PortableProduct {
+  std::int64_t value;
+  bool overflow;
+};
+
+PortableProduct portable_product(std::int64_t a, std::int64_t b, unsigned shift) {
   using u64 = std::uint64_t;
   const auto ua = static_cast<u64>(a);
   const auto ub = static_cast<u64>(b);
@@ -23,7 +28,7 @@ std::int64_t portable_product(std::int64_t a, std::int64_t b, unsigned shift) {
   const d::U128 q = d::sar_round_even(p, shift);
   const bool overflow = q.hi != d::sign_word(q.lo);
   const u64 bound = 0x7FFFFFFFFFFFFFFFULL + static_cast<u64>(d::is_negative(q));
-  return static_cast<std::int64_t>(d::select_bits(overflow, bound, q.lo));
+  return {static_cast<std::int64_t>(d::select_bits(overflow, bound, q.lo)), overflow};
 }
 
 struct Random {
@@ -43,18 +48,9 @@ bool check(std::int64_t a, std::int64_t b, unsigned shift) {
   sins::clear_fixed_status();
   const std::int64_t got = d::mul_raw_two_word<sins::saturate>(a, b, shift);
   const bool got_overflow = sins::fixed_status() != 0U;
-  const std::int64_t want = portable_product(a, b, shift);
-  const d::U128 q = d::sar_round_even(
-      [&] {
-        d::U128 p =
-            d::wide_mul<d::U128>(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b));
-        p.hi = p.hi -
-               (static_cast<std::uint64_t>(b) & d::sign_word(static_cast<std::uint64_t>(a))) -
-               (static_cast<std::uint64_t>(a) & d::sign_word(static_cast<std::uint64_t>(b)));
-        return p;
-      }(),
-      shift);
-  const bool want_overflow = q.hi != d::sign_word(q.lo);
+  const PortableProduct portable = portable_product(a, b, shift);
+  const std::int64_t want = portable.value;
+  const bool want_overflow = portable.overflow;
   if (got == want && got_overflow == want_overflow) {
     return true;
   }
