@@ -137,9 +137,14 @@ template <class R, class D, class X>
 template <class P>
 class Compensator {
  public:
-  // The biases per increment, b tau, are formed once here.
+  // The biases per increment, b tau, and the products sensor_to_body M of each triad are formed
+  // once here, so that a sample takes one matrix per triad. (For the seed's signed permutations
+  // and M = I the product is exact, and so is every result; in general it rounds once more, in the
+  // matrix instead of in every sample.)
   constexpr explicit Compensator(const CompensationParameters<P>& params)
       : params_(params),
+        gyro_to_body_(params.gyro.sensor_to_body * params.gyro.inverse_scale),
+        accel_to_body_(params.accel.sensor_to_body * params.accel.inverse_scale),
         gyro_bias_per_sample_rad_(
             math::scale_as<typename P::angle>(params.gyro.bias, params.tau_s)),
         accel_bias_per_sample_mps_(
@@ -150,12 +155,9 @@ class Compensator {
     using Rate = typename P::rate;
     using A = typename P::accel;
     using V = typename P::vel;
-    const math::Vec3<Rate> omega = math::mat_vec<Rate>(
-        params_.gyro.sensor_to_body,
-        math::mat_vec<Rate>(params_.gyro.inverse_scale, raw.gyro_radps - params_.gyro.bias));
-    math::Vec3<A> f = math::mat_vec<A>(
-        params_.accel.sensor_to_body,
-        math::mat_vec<A>(params_.accel.inverse_scale, raw.accel_mps2 - params_.accel.bias));
+    const math::Vec3<Rate> omega =
+        math::mat_vec<Rate>(gyro_to_body_, raw.gyro_radps - params_.gyro.bias);
+    math::Vec3<A> f = math::mat_vec<A>(accel_to_body_, raw.accel_mps2 - params_.accel.bias);
     if (!has_previous_) {
       omega_prev_ = omega;
       omega_prev2_ = omega;
@@ -168,8 +170,7 @@ class Compensator {
       // omega_dot x r_k ~ d_omega x (r_k / tau), and omega x (omega x r_k); only component k of
       // the outer products is sensed by accelerometer k.
       const A tangential = math::cross_component_as<A>(d_omega, params_.lever_over_tau_mps[k], k);
-      const math::Vec3<V> omega_x_r = math::cross_as<V>(omega, params_.lever_m[k]);
-      const A centripetal = math::cross_component_as<A>(omega, omega_x_r, k);
+      const A centripetal = double_cross_component<A, V>(omega, params_.lever_m[k], k);
       f.v[k] = f.v[k] - (tangential + centripetal);
     }
     omega_prev3_ = omega_prev2_;
@@ -183,12 +184,9 @@ class Compensator {
   constexpr nav::IncrementSample<P> compensate_increments(const SensorIncrements<P>& raw) {
     using Ang = typename P::angle;
     using V = typename P::vel;
-    const math::Vec3<Ang> dtheta = math::mat_vec<Ang>(
-        params_.gyro.sensor_to_body,
-        math::mat_vec<Ang>(params_.gyro.inverse_scale, raw.gyro_rad - gyro_bias_per_sample_rad_));
-    math::Vec3<V> dv = math::mat_vec<V>(
-        params_.accel.sensor_to_body,
-        math::mat_vec<V>(params_.accel.inverse_scale, raw.accel_mps - accel_bias_per_sample_mps_));
+    const math::Vec3<Ang> dtheta =
+        math::mat_vec<Ang>(gyro_to_body_, raw.gyro_rad - gyro_bias_per_sample_rad_);
+    math::Vec3<V> dv = math::mat_vec<V>(accel_to_body_, raw.accel_mps - accel_bias_per_sample_mps_);
     if (!has_previous_) {
       dtheta_prev_ = dtheta;
       dtheta_prev2_ = dtheta;
@@ -202,10 +200,8 @@ class Compensator {
       // Only component k of the outer products is sensed by accelerometer k.
       const math::Vec3<V>& r_over_tau = params_.lever_over_tau_mps[k];
       const V tangential = math::cross_component_as<V>(d_omega_tau, r_over_tau, k);
-      const math::Vec3<V> theta_x_r = math::cross_as<V>(dtheta, r_over_tau);
-      const V centripetal = math::cross_component_as<V>(dtheta, theta_x_r, k);
-      const math::Vec3<V> d_x_r = math::cross_as<V>(d_dtheta, r_over_tau);
-      const V spread = math::cross_component_as<V>(d_dtheta, d_x_r, k);  // d x (d x r/tau)
+      const V centripetal = double_cross_component<V, V>(dtheta, r_over_tau, k);
+      const V spread = double_cross_component<V, V>(d_dtheta, r_over_tau, k);  // d x (d x r/tau)
       const V spread_term =
           sins::mul<V>(spread, lit<typename P::dcm>("0.083333333333333333333333"));
       dv.v[k] = dv.v[k] - ((tangential + centripetal) + spread_term);
@@ -217,7 +213,22 @@ class Compensator {
   }
 
  private:
+  // Component k of w x (w x r), with w x r in U: only its components k + 1 and k + 2 (mod 3) enter,
+  // so the third is not formed. The same bits as cross_component_as<R>(w, cross_as<U>(w, r), k).
+  template <class R, class U, class W, class L>
+  [[nodiscard]] static constexpr R double_cross_component(const math::Vec3<W>& w,
+                                                          const math::Vec3<L>& r, int k) {
+    const int j = (k + 1) % 3;
+    const int i = (k + 2) % 3;
+    const U u_j = math::cross_component_as<U>(w, r, j);
+    const U u_i = math::cross_component_as<U>(w, r, i);
+    // (w x u)_k = w_j u_i - w_i u_j
+    return sins::difference_of_products<R>(w.v[j], u_i, w.v[i], u_j);
+  }
+
   CompensationParameters<P> params_;
+  math::Mat3<typename P::dcm> gyro_to_body_;   // sensor_to_body M, gyros
+  math::Mat3<typename P::dcm> accel_to_body_;  // sensor_to_body M, accelerometers
   math::Vec3<typename P::angle> gyro_bias_per_sample_rad_;
   math::Vec3<typename P::vel> accel_bias_per_sample_mps_;
   math::Vec3<typename P::rate> omega_prev_{};
