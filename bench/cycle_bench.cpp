@@ -8,10 +8,11 @@
 //   filter         SeedOutlierFilter on the raw sensor-axis sample;
 //   compensate     imu::Compensator::compensate (rates) or compensate_increments (increments);
 //   step           nav::Navigator::step;
-//   outputs        nav::Navigator::outputs (the navigator steps between calls, outside the timing);
-//   output-frame   the proto::NavFrame filled from the outputs and proto::encode_nav_frame;
-//   whole          OnboardNavCycle::run on one new frame per call (one step per call);
-//   whole-2frames  OnboardNavCycle::run on two new frames per call (two steps per call).
+//   outputs        nav::Navigator::frame_outputs, what the cycle sends (the navigator steps between
+//   calls, outside the timing); output-frame   the proto::NavFrame filled from the outputs and
+//   proto::encode_nav_frame; whole          OnboardNavCycle::run on one new frame per call (one
+//   step per call); whole-2frames  OnboardNavCycle::run on two new frames per call (two steps per
+//   call).
 // Schemes: seed (SeedRates on rate frames), compensated (CompensatedIncrements on increment
 // frames), compensated-rates (CompensatedRates on rate frames).
 //
@@ -291,7 +292,7 @@ struct Inputs {
     for (std::size_t i = 0; i < kRing + kOutputRing; ++i) {
       navigator.step(compensated[i % kRing]);
       if (i >= kRing) {
-        outputs.push_back(navigator.outputs());
+        outputs.push_back(navigator.frame_outputs());
         ordinary = ordinary && outputs.back().status == 0U;
       }
     }
@@ -472,7 +473,7 @@ void BM_outputs(benchmark::State& state) {
     // One step between calls, as in the cycle; not timed.
     navigator.step(in.compensated[k % kRing]);
     const Clock::time_point t0 = Clock::now();
-    const nav::NavOutputs<P> out = navigator.outputs();
+    const nav::NavOutputs<P> out = navigator.frame_outputs();
     benchmark::DoNotOptimize(out);
     const Clock::time_point t1 = Clock::now();
     latencies.add(t0, t1);

@@ -3,9 +3,11 @@
 // faulty frames held, garbage skipped, each counted and flagged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -138,8 +140,8 @@ TYPED_TEST(NavCycleTest, OneFramePerCycleStepsOnceAndMatchesTheNavigatorFedDirec
     direct.step(compensator.compensate(raw));
   }
   EXPECT_TRUE(same_state(cycle.navigator().state(), direct.state()));
-  // The frame carries the outputs, converted bit-exactly.
-  const auto out = direct.outputs();
+  // The frame carries the frame outputs, converted bit-exactly.
+  const auto out = direct.frame_outputs();
   EXPECT_EQ(std::bit_cast<std::uint64_t>(outputs.back().lat_rad),
             sins::proto::binary64_bits_of(out.lat_rad));
   EXPECT_EQ(std::bit_cast<std::uint32_t>(outputs.back().heading_rad),
@@ -336,6 +338,70 @@ TYPED_TEST(NavCycleTest, TheFlownCycleFiltersAheadOfTheCompensationThreeSamplesL
   const double filtered_v = dv(f);
   EXPECT_GT(unfiltered_v, 5e-5);  // 0.1 m/s^2 for 1 ms, and the tilt of the gyro spike
   EXPECT_LT(filtered_v, 0.05 * unfiltered_v);
+}
+
+// f64's frame outputs compute velocity and angles in binary32 (nav::frame_outputs): position bit
+// for bit as outputs(), the rest within a few binary32 rounding steps of outputs() rounded to
+// binary32. Over random attitudes, positions up to the pole, wander angles and velocities, the
+// largest differences are printed (wander and heading are left out at the pole, where they are
+// not defined). The bounds: 2^-21 rad for the angles (two ulp at pi), and 2^-20 relative to the
+// horizontal speed (at least 1 m/s) for the velocity, which the binary32 errors of the wander
+// angle and of its sincos also rotate.
+TEST(FrameOutputs, F64VelocityAndAnglesAreWithinBinary32RoundingOfOutputs) {
+  using P = sins::nav::PresetF64;
+  std::mt19937_64 rng(11U);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double pi = 3.141592653589793;
+  double worst_angle = 0.0;
+  double worst_velocity = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    sins::nav::InitialConditions<P> ic{};
+    ic.lat_rad = k % 10 == 0 ? pi / 2.0 * (k % 20 == 0 ? 1.0 : -1.0) : unit(rng) * pi / 2.0;
+    ic.lon_rad = unit(rng) * pi;
+    ic.wander_rad = unit(rng) * pi;
+    ic.h_m = 3000.0 * (1.0 + unit(rng));
+    ic.heading_rad = unit(rng) * pi;
+    ic.pitch_rad = unit(rng) * pi / 2.0 * 0.999;
+    ic.roll_rad = unit(rng) * pi;
+    const double speed = 300.0 * std::abs(unit(rng));
+    ic.v_east_mps = speed * unit(rng);
+    ic.v_north_mps = speed * unit(rng);
+    ic.v_up_mps = 10.0 * unit(rng);
+    const sins::nav::NavState<P> state = sins::nav::initial_state<P>(ic);
+    const auto exact = sins::nav::outputs<P>(state);
+    const auto frame = sins::nav::frame_outputs<P>(state);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.lat_rad),
+              std::bit_cast<std::uint64_t>(exact.lat_rad));
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.lon_rad),
+              std::bit_cast<std::uint64_t>(exact.lon_rad));
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.h_m), std::bit_cast<std::uint64_t>(exact.h_m));
+    const auto single = [](double x) { return static_cast<double>(static_cast<float>(x)); };
+    // Angles that wrap at +-pi compare modulo 2 pi.
+    const auto angle_difference = [&](double a, double b) {
+      double d = std::abs(single(a) - single(b));
+      return std::min(d, 2.0 * pi - d);
+    };
+    const bool at_pole = std::abs(std::abs(ic.lat_rad) - pi / 2.0) < 1e-12;
+    const double d_angle =
+        std::max({at_pole ? 0.0 : angle_difference(frame.wander_rad, exact.wander_rad),
+                  at_pole ? 0.0 : angle_difference(frame.heading_rad, exact.heading_rad),
+                  angle_difference(frame.pitch_rad, exact.pitch_rad),
+                  angle_difference(frame.roll_rad, exact.roll_rad)});
+    const double d_velocity =
+        std::max({std::abs(single(frame.v_east_mps) - single(exact.v_east_mps)),
+                  std::abs(single(frame.v_north_mps) - single(exact.v_north_mps)),
+                  std::abs(single(frame.v_up_mps) - single(exact.v_up_mps))}) /
+        std::max(std::hypot(ic.v_east_mps, ic.v_north_mps), 1.0);
+    worst_angle = std::max(worst_angle, d_angle);
+    worst_velocity = std::max(worst_velocity, d_velocity);
+  }
+  std::printf(
+      "[ figures  ] f64 frame outputs against outputs(): angles %.3e rad, velocity %.3e "
+      "relative to the horizontal speed\n",
+      worst_angle, worst_velocity);
+  EXPECT_LE(worst_angle, std::ldexp(1.0, -21));
+  EXPECT_LE(worst_velocity, std::ldexp(1.0, -20));
+  EXPECT_GT(worst_angle, 0.0);  // binary32 arithmetic does differ from binary64 rounded
 }
 
 }  // namespace

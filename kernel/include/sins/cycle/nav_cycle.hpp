@@ -78,7 +78,8 @@ struct PassThrough {
 };
 
 // The navigation output frame of a solution (docs/nav-frame.md): the header fields as given, the
-// outputs exactly in binary64 (position) and rounded once to binary32 (velocity and angles).
+// outputs exactly in binary64 (position) and rounded once to binary32 (velocity and angles). The
+// cycle hands it nav::frame_outputs.
 template <class P>
 [[nodiscard]] constexpr proto::NavFrame nav_frame_of(const nav::NavOutputs<P>& out,
                                                      std::uint16_t counter, std::uint16_t status,
@@ -248,7 +249,7 @@ class NavCycle {
     const std::uint32_t t2 = Clock::cycles();
 
     // 5. The output frame.
-    const nav::NavOutputs<P> out = navigator_.outputs();
+    const nav::NavOutputs<P> out = navigator_.frame_outputs();
     if (out.status != 0U) {
       status |= proto::NavFrame::status_fixed_overflow;
     }

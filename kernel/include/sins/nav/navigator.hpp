@@ -225,13 +225,12 @@ class Navigator {
 
   // The geographic solution, with the fixed-point status raised since initialize() in `status`.
   [[nodiscard]] NavOutputs<P> outputs() {
-    status_ |= fixed_status();
-    clear_fixed_status();
-    NavOutputs<P> out = nav::outputs<P>(state_);
-    status_ |= fixed_status();
-    clear_fixed_status();
-    out.status = status_;
-    return out;
+    return with_status([this] { return nav::outputs<P>(state_); });
+  }
+
+  // The solution as the navigation frame carries it (nav::frame_outputs), with the status.
+  [[nodiscard]] NavOutputs<P> frame_outputs() {
+    return with_status([this] { return nav::frame_outputs<P>(state_); });
   }
 
   // The latest external height (barometric or GNSS) for VerticalMode::damped.
@@ -247,6 +246,18 @@ class Navigator {
   }
 
  private:
+  // The outputs `compute` gives, with the fixed-point status raised before and during it.
+  template <class Compute>
+  [[nodiscard]] NavOutputs<P> with_status(Compute compute) {
+    status_ |= fixed_status();
+    clear_fixed_status();
+    NavOutputs<P> out = compute();
+    status_ |= fixed_status();
+    clear_fixed_status();
+    out.status = status_;
+    return out;
+  }
+
   NavState<P> state_{};
   AdamsHistory<P> adams_{};
   scheme_type scheme_{};

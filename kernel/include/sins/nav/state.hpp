@@ -12,6 +12,7 @@
 #include "sins/scalar/traits.hpp"
 
 #include <cstdint>
+#include <type_traits>
 
 namespace sins::nav {
 
@@ -158,6 +159,54 @@ template <class P>
   out.pitch_rad = math::atan2(scalar_cast<A>(g20), scalar_cast<A>(math::hypot(g00, g10)));
   out.roll_rad = math::atan2(scalar_cast<A>(-g22), scalar_cast<A>(g21));
   return out;
+}
+
+// The outputs the navigation frame carries (docs/nav-frame.md), each computed in the precision
+// the frame carries it in. Latitude, longitude and height are binary64 in the frame and come from
+// outputs(). Velocity and the four angles are binary32 in the frame: when P's scalars are binary64
+// they are computed in binary32, from the state's elements rounded once to binary32, by the same
+// formulas as outputs(). On a processor whose FPU is single precision that replaces software
+// binary64 by the FPU; the result is within a few binary32 ulp of outputs() rounded to binary32
+// (tests/kernel/test_nav_cycle.cpp). Every other preset gives outputs() itself.
+template <class P>
+[[nodiscard]] constexpr NavOutputs<P> frame_outputs(const NavState<P>& s) {
+  constexpr bool binary64 = std::is_same_v<typename P::dcm, double> &&
+                            std::is_same_v<typename P::angle, double> &&
+                            std::is_same_v<typename P::vel, double>;
+  if constexpr (!binary64) {
+    return outputs<P>(s);
+  } else {
+    using F = float;
+    const auto single = [](double x) { return static_cast<F>(x); };
+    const auto& c = s.c_ne.m;
+    NavOutputs<P> out{};
+    const double horizontal = math::hypot(c[0][2], c[1][2]);  // cos(lat), precise near the poles
+    out.lat_rad = math::atan2(c[2][2], horizontal);
+    out.lon_rad = math::atan2(c[1][2], c[0][2]);
+    out.h_m = s.h_m;
+
+    const F wander = math::atan2(single(c[2][0]), single(c[2][1]));
+    const auto wan = math::sincos(wander);
+    const F sd = wan.sin;
+    const F cd = wan.cos;
+    const F v0 = single(s.v_n_mps.v[0]);
+    const F v1 = single(s.v_n_mps.v[1]);
+    out.wander_rad = wander;
+    out.v_east_mps = cd * v0 - sd * v1;
+    out.v_north_mps = sd * v0 + cd * v1;
+    out.v_up_mps = s.v_n_mps.v[2];  // rounded once to binary32 by the frame
+
+    // C_BG = C_NG C_BN; only its first column and third row are needed.
+    const auto& b = s.c_bn.m;
+    const F b00 = single(b[0][0]);
+    const F b10 = single(b[1][0]);
+    const F g00 = cd * b00 - sd * b10;
+    const F g10 = sd * b00 + cd * b10;
+    out.heading_rad = math::atan2(g00, g10);
+    out.pitch_rad = math::atan2(single(b[2][0]), math::hypot(g00, g10));
+    out.roll_rad = math::atan2(-single(b[2][2]), single(b[2][1]));
+    return out;
+  }
 }
 
 }  // namespace sins::nav
