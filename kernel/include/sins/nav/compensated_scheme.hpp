@@ -95,24 +95,29 @@ class CompensatedRates {
     has_previous_ = false;
   }
 
-  // Rate samples before t_0, oldest first; the last two are kept.
+  // Rate samples before t_0, oldest first; the last two are kept (scaled, see fit).
   constexpr void prime(const sample_type& s, const math::Mat3<typename P::dcm>& /*c_bn*/) {
-    prev2_ = has_previous_ ? prev1_ : s;
-    prev1_ = s;
+    const ScaledSample x = scaled(s);
+    prev2_ = has_previous_ ? prev1_ : x;
+    prev1_ = x;
     has_previous_ = true;
   }
 
   // phi_IB = theta + (A x B + A x C) / 12 + (B x C) / 60 for the quadratic omega(t) through the
   // samples at t_{m-2}, t_{m-1}, t_m (see the top of this file).
   constexpr math::Vec3<typename P::angle> rotation_vector(
-      const sample_type& s, const math::Mat3<typename P::dcm>& c_bn_prev) {
+      const sample_type& s, const math::Mat3<typename P::dcm>& /*c_bn_prev*/) {
     using Ang = typename P::angle;
     using D = typename P::dcm;
+    newest_ = scaled(s);
     if (!has_previous_) {
-      prime(s, c_bn_prev);  // the first-step rule: the older samples equal the newest
+      // The first-step rule: the older samples equal the newest.
+      prev1_ = newest_;
+      prev2_ = newest_;
+      has_previous_ = true;
     }
-    gyro_ = fit<Ang>(s.omega_ib_b_radps, prev1_.omega_ib_b_radps, prev2_.omega_ib_b_radps);
-    accel_ = fit<typename P::vel>(s.f_b_mps2, prev1_.f_b_mps2, prev2_.f_b_mps2);
+    gyro_ = fit(newest_.gyro, prev1_.gyro, prev2_.gyro);
+    accel_ = fit(newest_.accel, prev1_.accel, prev2_.accel);
     const math::Vec3<Ang> ab_ac =
         math::cross_as<Ang>(gyro_.a, gyro_.b) + math::cross_as<Ang>(gyro_.a, gyro_.c);
     return (gyro_.integral + math::scale_as<Ang>(ab_ac, lit<D>("0.0833333333333333333333333333"))) +
@@ -141,9 +146,9 @@ class CompensatedRates {
     return dv_n + math::scale_as<V>(math::cross_as<V>(phi_in, dv_n), lit<D>("0.5"));
   }
 
-  constexpr void advance(const sample_type& s) {
+  constexpr void advance(const sample_type& /*s*/) {
     prev2_ = prev1_;
-    prev1_ = s;
+    prev1_ = newest_;  // the scaled form of the sample rotation_vector was given
   }
 
  private:
@@ -158,25 +163,45 @@ class CompensatedRates {
     math::Vec3<R> integral;
   };
 
-  // Each sample is scaled into R first (x tau / 2 and x tau / 12, one rounding each), so that the
-  // sums below stay within R's range for every sample the sensor can deliver.
-  template <class R, class T>
-  constexpr Quadratic<R> fit(const math::Vec3<T>& x_m, const math::Vec3<T>& x_m1,
-                             const math::Vec3<T>& x_m2) const {
-    const math::Vec3<R> h_m = math::scale_as<R>(x_m, half_tau_s_);
-    const math::Vec3<R> h_m1 = math::scale_as<R>(x_m1, half_tau_s_);
-    const math::Vec3<R> h_m2 = math::scale_as<R>(x_m2, half_tau_s_);
-    const math::Vec3<R> t_m = math::scale_as<R>(x_m, tau_over_12_s_);
-    const math::Vec3<R> t_m1 = math::scale_as<R>(x_m1, tau_over_12_s_);
-    const math::Vec3<R> t_m2 = math::scale_as<R>(x_m2, tau_over_12_s_);
+  // One triad of a sample scaled into R, x tau / 2 and x tau / 12 (one rounding each), so that
+  // the sums of fit stay within R's range for every sample the sensor can deliver. Each sample is
+  // scaled once, when it is the newest, and kept for the two steps after.
+  template <class R>
+  struct Scaled {
+    math::Vec3<R> half;     // x tau / 2
+    math::Vec3<R> twelfth;  // x tau / 12
+  };
+  struct ScaledSample {
+    Scaled<typename P::angle> gyro;
+    Scaled<typename P::vel> accel;
+  };
+
+  [[nodiscard]] constexpr ScaledSample scaled(const sample_type& s) const {
+    return {{math::scale_as<typename P::angle>(s.omega_ib_b_radps, half_tau_s_),
+             math::scale_as<typename P::angle>(s.omega_ib_b_radps, tau_over_12_s_)},
+            {math::scale_as<typename P::vel>(s.f_b_mps2, half_tau_s_),
+             math::scale_as<typename P::vel>(s.f_b_mps2, tau_over_12_s_)}};
+  }
+
+  // The quadratic through the scaled samples at t_m, t_{m-1} and t_{m-2}.
+  template <class R>
+  [[nodiscard]] static constexpr Quadratic<R> fit(const Scaled<R>& x_m, const Scaled<R>& x_m1,
+                                                  const Scaled<R>& x_m2) {
+    const math::Vec3<R>& h_m = x_m.half;
+    const math::Vec3<R>& h_m1 = x_m1.half;
+    const math::Vec3<R>& h_m2 = x_m2.half;
+    const math::Vec3<R>& t_m = x_m.twelfth;
+    const math::Vec3<R>& t_m1 = x_m1.twelfth;
+    const math::Vec3<R>& t_m2 = x_m2.twelfth;
     const math::Vec3<R> t_m_4 = (t_m + t_m) + (t_m + t_m);
     const math::Vec3<R> t_m1_4 = (t_m1 + t_m1) + (t_m1 + t_m1);
     return {h_m1 + h_m1, h_m - h_m2, (h_m - (h_m1 + h_m1)) + h_m2,
             ((t_m_4 + t_m) + (t_m1_4 + t_m1_4)) - t_m2};
   }
 
-  sample_type prev1_{};  // rate sample at t_{m-1}
-  sample_type prev2_{};  // rate sample at t_{m-2}
+  ScaledSample newest_{};  // the sample at t_m, scaled
+  ScaledSample prev1_{};   // the sample at t_{m-1}, scaled
+  ScaledSample prev2_{};   // the sample at t_{m-2}, scaled
   Quadratic<typename P::angle> gyro_{};
   Quadratic<typename P::vel> accel_{};
   typename P::time half_tau_s_{};
