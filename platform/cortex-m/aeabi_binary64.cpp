@@ -8,6 +8,10 @@
 // path), the same algorithm as sins::platform::soft_binary64::add (see there), and hands every
 // other operand pair to that C++ function, which the host tests against its FPU. The firmware test
 // sins_soft_binary64_check compares the two on the target for every operand class.
+//
+// The multiplication keeps the library's (correctly rounded) routine and puts a shorter path for
+// the common operands in front of it (__wrap___aeabi_dmul below); the firmware test
+// sins_binary64_mul_check compares the two on the target.
 #include <bit>
 #include <cstdint>
 
@@ -267,6 +271,94 @@ extern "C" {
 }
 [[gnu::pcs("aapcs"), gnu::used]] double __aeabi_ul2d(unsigned long long u) noexcept {
   return to_double(sb::from_uint64(u));
+}
+
+// a * b, a in r1:r0 and b in r3:r2, the product in r1:r0, bit for bit the run-time library's
+// __aeabi_dmul (correctly rounded, to nearest even), which the linker renames __real___aeabi_dmul
+// (--wrap=__aeabi_dmul, platform/CMakeLists.txt): every call the compiler emits comes here. The
+// assembly takes two normal operands whose product is normal and cannot overflow (the sum s of
+// the biased exponents in 1024..3067), and a zero times a finite operand; everything else goes
+// to the library. The significands with their implicit bits, ma and mb in [2^52, 2^53), are
+// multiplied as ma 2^11 (a 64-bit word pair) by mb with UMULL and UMAAL (as in
+// sins::detail::signed_wide_mul), giving P in [2^115, 2^117) in r12:r0:r6:r5. Below 2^116 it is
+// shifted left by one bit. Then r12:r0 is the 53-bit significand, bit 31 of r6 the round bit and
+// the rest of r6 and r5 the sticky bits; the biased exponent is s - 1022, one less after the
+// shift. Round to nearest even; a rounding carry out of the significand goes into the exponent.
+[[gnu::naked, gnu::pcs("aapcs"), gnu::used]] double __wrap___aeabi_dmul(double /*a*/,
+                                                                        double /*b*/) noexcept {
+  asm volatile(
+      "push   {r4, r5, r6, lr}\n"
+      // Both exponent fields in 1..2046, else the zero shortcut or the library.
+      "ubfx   r4, r1, #20, #11\n"
+      "ubfx   r5, r3, #20, #11\n"
+      "sub    r6, r4, #1\n"
+      "sub    lr, r5, #1\n"
+      "movw   r12, #2045\n"
+      "cmp    r6, r12\n"
+      "it     ls\n"
+      "cmpls  lr, r12\n"
+      "bhi    8f\n"
+      // A normal product that cannot overflow, even after rounding: s in 1024..3067.
+      "add    r4, r4, r5\n"
+      "sub    r6, r4, #1024\n"
+      "movw   r12, #2043\n"
+      "cmp    r6, r12\n"
+      "bhi    9f\n"
+      "eor    lr, r1, r3\n"
+      "and    lr, lr, #0x80000000\n"  // the sign of the product
+      // ma 2^11 in r1:r0 (the shift drops a's exponent and sign), mb in r3:r2.
+      "orr    r1, r1, #0x00100000\n"
+      "lsl    r1, r1, #11\n"
+      "orr    r1, r1, r0, lsr #21\n"
+      "lsl    r0, r0, #11\n"
+      "ubfx   r3, r3, #0, #20\n"
+      "orr    r3, r3, #0x00100000\n"
+      "umull  r5, r6, r0, r2\n"
+      "umull  r0, r12, r0, r3\n"
+      "umaal  r6, r0, r1, r2\n"
+      "umaal  r0, r12, r1, r3\n"  // P = r12:r0:r6:r5
+      "subw   r4, r4, #1023\n"    // e - 1 for P >= 2^116
+      "tst    r12, #0x00100000\n"
+      "bne    1f\n"
+      "adds   r6, r6, r6\n"
+      "adcs   r0, r0, r0\n"
+      "adc    r12, r12, r12\n"
+      "sub    r4, r4, #1\n"
+      "1:\n"
+      // The lowest word into the sticky bits: its low 11 bits are zero (ma 2^11), so it is not
+      // zero iff it is not zero shifted right by 11, which leaves r6's round bit alone.
+      "orr    r6, r6, r5, lsr #11\n"
+      "add    r1, lr, r4, lsl #20\n"
+      "add    r1, r1, r12\n"  // the implicit bit adds 1 to e - 1
+      "lsls   r6, r6, #1\n"   // C: the round bit; Z: no sticky bit
+      "bcc    3f\n"
+      "bne    2f\n"
+      "tst    r0, #1\n"  // a tie: to even
+      "beq    3f\n"
+      "2:\n"
+      "adds   r0, r0, #1\n"
+      "adc    r1, r1, #0\n"
+      "3:\n"
+      "pop    {r4, r5, r6, pc}\n"
+      // Not both normal. Neither infinite nor NaN, and one of them zero: a zero of the sign of
+      // the product.
+      "8:\n"
+      "movw   r12, #2047\n"
+      "cmp    r4, r12\n"
+      "it     ne\n"
+      "cmpne  r5, r12\n"
+      "beq    9f\n"
+      "orrs   r6, r0, r1, lsl #1\n"
+      "it     ne\n"
+      "orrsne r6, r2, r3, lsl #1\n"
+      "bne    9f\n"
+      "eor    r1, r1, r3\n"
+      "and    r1, r1, #0x80000000\n"
+      "movs   r0, #0\n"
+      "pop    {r4, r5, r6, pc}\n"
+      "9:\n"
+      "pop    {r4, r5, r6, lr}\n"
+      "b.w    __real___aeabi_dmul\n");
 }
 
 // The GNU names of the same functions.
