@@ -2,9 +2,10 @@
 // functions of platform/cortex-m/aeabi_binary64.cpp (Thumb-2 assembly for two normal operands)
 // against sins::platform::soft_binary64::add (integer C++, which test_soft_binary64 checks
 // against the host's FPU bit for bit). Operand pairs of every class: random normal operands at
-// every exponent difference, sums on and beside rounding boundaries, cancellations down to the
-// subnormal range, overflow, zeros, subnormals, infinities and NaN. Prints the count of pairs and
-// exits with status 1 on the first mismatch, which it prints.
+// every exponent difference, sums on and beside rounding boundaries, operands whose bits beyond
+// the guard word decide the rounding, cancellations down to the subnormal range, overflow, zeros,
+// subnormals, infinities and NaN. Prints the count of pairs and exits with status 1 on the first
+// mismatch, which it prints.
 #include <bit>
 #include <cstdint>
 
@@ -103,6 +104,21 @@ int main() {
                             ((k << static_cast<unsigned>(52 - lead)) & sb::kFractionMask);
     if (!check(a, b)) {
       return 1;
+    }
+  }
+  // b with a few bits set, one of them its lowest, at every exponent difference 2..69: the guard
+  // word of the aligned b is then a power of two, a tie or zero while bits beyond it survive only
+  // as the sticky bit, which decides the rounding (sums and differences).
+  for (std::uint64_t d = 2; d < 70U; ++d) {
+    for (unsigned k = 0; k < 52U; ++k) {
+      const std::uint64_t ea = 100U + rng.next() % 1900U;
+      const std::uint64_t fraction = (std::uint64_t{1} << k) | 1U;
+      const std::uint64_t b = (rng.next() & sb::kSignBit) | ((ea - d) << 52U) | fraction;
+      const std::uint64_t a = (rng.next() & sb::kSignBit) | (ea << 52U) |
+                              ((k & 1U) != 0U ? sb::kFractionMask : rng.next() & 3U);
+      if (!check(a, b) || !check(a, b ^ sb::kSignBit) || !check(a, b & ~sb::kFractionMask)) {
+        return 1;
+      }
     }
   }
   // Cancellation: x - x, x and -x one ulp apart, and operands in the lowest binades.
