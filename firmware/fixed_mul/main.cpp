@@ -1,8 +1,12 @@
-// The Cortex-M4F's q64 product (the Armv7E-M assembly of sins/scalar/fixed.hpp:
-// signed_wide_mul, mul_raw_two_word) against the portable two-word arithmetic it replaces, on
-// the target: random operands of every magnitude and sign, every shift from 33 to 63, operands
-// at the ends of the range (saturation in both directions) and rounding ties. Prints the count of
-// products and exits with status 1 on the first mismatch, which it prints.
+// The Cortex-M4F's q64 product and dot products (the Armv7E-M assembly of sins/scalar/fixed.hpp:
+// signed_wide_mul, mul_raw_two_word, armv7em_dot_two_word) against the portable two-word
+// arithmetic they replace, on the target. Products: random operands of every magnitude and sign,
+// every shift from 33 to 63, operands at the ends of the range (saturation in both directions)
+// and rounding ties. Sums a0 b0 + a1 b1 + a2 b2 and differences a0 b0 - a1 b1: random operands,
+// every shift from 36 to 62, sums that cancel, that overflow in either direction or wrap modulo
+// 2^128 (three products of 2^126), and ties; each against round_wrapped_sum_of_products_two_word
+// and round_sum_of_products_portable. Prints the counts and exits with status 1 on the first
+// mismatch, which it prints.
 #include <cstdint>
 
 #include "golden_case.hpp"
@@ -71,6 +75,119 @@ bool check(std::int64_t a, std::int64_t b, unsigned shift) {
   return false;
 }
 
+std::uint64_t sums = 0;
+
+// One sum (or difference) of products through the assembly and both portable forms: value and
+// overflow flag.
+bool check_dot(const std::int64_t (&a)[3], const std::int64_t (&b)[3], unsigned shift,
+               bool difference) {
+  ++sums;
+  const bool subtract[3] = {false, difference, false};
+  const std::int64_t b2 = difference ? 0 : b[2];
+  const std::int64_t bb[3] = {b[0], b[1], b2};
+  sins::clear_fixed_status();
+  const std::int64_t got =
+      difference ? d::armv7em_dot_two_word<true>(a[0], b[0], a[1], b[1], a[2], b2, shift)
+                 : d::armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b2, shift);
+  const bool got_overflow = sins::fixed_status() != 0U;
+  sins::clear_fixed_status();
+  const std::int64_t wrapped =
+      d::round_wrapped_sum_of_products_two_word<sins::saturate>(a, bb, shift, subtract);
+  const bool wrapped_overflow = sins::fixed_status() != 0U;
+  sins::clear_fixed_status();
+  const std::int64_t portable =
+      d::round_sum_of_products_portable<std::int64_t, sins::saturate>(a, bb, shift, subtract);
+  const bool portable_overflow = sins::fixed_status() != 0U;
+  if (got == wrapped && got == portable && got_overflow == wrapped_overflow &&
+      got_overflow == portable_overflow) {
+    return true;
+  }
+  sins::golden::Line line;
+  line.text(difference ? "mismatch (difference)" : "mismatch (sum)");
+  for (int i = 0; i < 3; ++i) {
+    line.text(" a=").hex(static_cast<std::uint64_t>(a[i]), 16);
+    line.text(" b=").hex(static_cast<std::uint64_t>(bb[i]), 16);
+  }
+  line.text(" shift=")
+      .number(shift)
+      .text(" got=")
+      .hex(static_cast<std::uint64_t>(got), 16)
+      .text(got_overflow ? " (overflow)" : "")
+      .text(" want=")
+      .hex(static_cast<std::uint64_t>(wrapped), 16)
+      .text(wrapped_overflow ? " (overflow)" : "")
+      .text(" portable=")
+      .hex(static_cast<std::uint64_t>(portable), 16)
+      .emit();
+  return false;
+}
+
+bool check_dots(Random& rng) {
+  constexpr std::int64_t kMax = 0x7FFFFFFFFFFFFFFFLL;
+  constexpr std::int64_t kMin = -kMax - 1;
+  for (int i = 0; i < 150000; ++i) {
+    std::int64_t a[3];
+    std::int64_t b[3];
+    for (int k = 0; k < 3; ++k) {
+      a[k] = static_cast<std::int64_t>(rng.next()) >> (rng.next() % 64U);
+      b[k] = static_cast<std::int64_t>(rng.next()) >> (rng.next() % 64U);
+    }
+    const auto shift = static_cast<unsigned>(36U + rng.next() % 27U);
+    if (!check_dot(a, b, shift, (i & 1) != 0)) {
+      return false;
+    }
+    // Cancellation: the second product nearly the negative of the first (or, for a difference,
+    // nearly equal to it).
+    const auto negated = static_cast<std::int64_t>(0U - static_cast<std::uint64_t>(a[0]));
+    const std::int64_t c[3] = {a[0], (i & 2) != 0 ? a[0] : negated, a[2]};
+    const std::int64_t e[3] = {
+        b[0], static_cast<std::int64_t>(static_cast<std::uint64_t>(b[0]) ^ (rng.next() & 0xFFFFU)),
+        b[2] >> 40U};
+    if (!check_dot(c, e, shift, (i & 2) != 0)) {
+      return false;
+    }
+  }
+  constexpr std::int64_t kEdges[] = {0,
+                                     1,
+                                     -1,
+                                     std::int64_t{1} << 62,
+                                     -(std::int64_t{1} << 62),
+                                     kMax,
+                                     kMin,
+                                     0x100000000LL,
+                                     -0x100000000LL};
+  for (unsigned shift = 36U; shift <= 62U; ++shift) {
+    for (const std::int64_t x : kEdges) {
+      for (const std::int64_t y : kEdges) {
+        for (const std::int64_t z : kEdges) {
+          // Every combination of the edges, as sums (wrapping modulo 2^128 for three products
+          // of 2^126) and as differences.
+          const std::int64_t a[3] = {x, y, z};
+          const std::int64_t b[3] = {y, z, x};
+          const std::int64_t all_min[3] = {kMin, kMin, kMin};
+          if (!check_dot(a, b, shift, false) || !check_dot(a, b, shift, true) ||
+              !check_dot(a, a, shift, false) || !check_dot(all_min, all_min, shift, false)) {
+            return false;
+          }
+        }
+      }
+    }
+    // Ties: a sum of exactly (2 m + 1) 2^(shift - 1), split over two products.
+    for (int m = -3; m <= 3; ++m) {
+      const std::int64_t tie = (2 * static_cast<std::int64_t>(m) + 1) << (shift - 33U);
+      const std::int64_t a[3] = {tie, std::int64_t{1} << 20, 0};
+      const std::int64_t b[3] = {std::int64_t{1} << 32, 0, 0};
+      const std::int64_t c[3] = {tie, tie, 0};
+      const std::int64_t e[3] = {std::int64_t{1} << 32, std::int64_t{1} << 31, 0};
+      if (!check_dot(a, b, shift, false) || !check_dot(c, e, shift, false) ||
+          !check_dot(c, e, shift, true)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 int main() {
@@ -109,10 +226,15 @@ int main() {
       }
     }
   }
+  if (!check_dots(rng)) {
+    return 1;
+  }
   sins::golden::Line()
       .text("fixed_mul: ")
       .number(products)
-      .text(" q64 products equal the portable two-word arithmetic")
+      .text(" q64 products and ")
+      .number(sums)
+      .text(" sums and differences of products equal the portable two-word arithmetic")
       .emit();
   return 0;
 }

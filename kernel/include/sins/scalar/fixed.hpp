@@ -335,6 +335,114 @@ template <class Overflow>
   }
 }
 
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+// Armv7E-M, saturating, 32 < shift < 64: a two's-complement 128-bit value w3:w2:w1:w0 (32-bit
+// words) rounded to nearest even after a right shift by `shift`, narrowed to 64 bits, and
+// saturated to the bound of the sign of `sign_source` when it does not fit. With k = shift - 32:
+//   round: add 2^(shift-1) - 1 + b, b = bit k of w1 (sar_round_even's rule): 2^(k-1) - 1 to
+//          w1 and 2^32 - 1 + b to w0, whose carry is (w0 != 0 or b = 1);
+//   shift: lo = w1 >> k | w2 << (32 - k), hi = w2 >> k | w3 << (32 - k);
+//   fits iff w3 >> k (arithmetic) is the sign extension of hi (narrow_two_word's test).
+// The same bits as sar_round_even then narrow_two_word with toward_negative = (sign_source < 0),
+// with shifts by registers (no immediates needed). Raises FixedStatus::overflow.
+[[nodiscard]] SINS_FIXED_INLINE inline std::int64_t armv7em_round_narrow(
+    std::uint32_t w0, std::uint32_t w1, std::uint32_t w2, std::uint32_t w3,
+    std::uint32_t sign_source, unsigned shift) {
+  const std::uint32_t k = shift - 32U;
+  const std::uint32_t k_complement = 32U - k;
+  const std::uint32_t half_minus_one = (std::uint32_t{1} << (k - 1U)) - 1U;
+  std::uint32_t t = 0;
+  std::uint32_t sign = 0;
+  std::uint32_t overflow = 0;
+  asm("lsr   %[t], %[w1], %[k]\n\t"
+      "and   %[t], %[t], #1\n\t"
+      "orr   %[t], %[t], %[w0]\n\t"
+      "cmp   %[t], #1\n\t"
+      "adcs  %[w1], %[w1], %[hm1]\n\t"
+      "adcs  %[w2], %[w2], #0\n\t"
+      "adc   %[w3], %[w3], #0\n\t"
+      "lsr   %[w1], %[w1], %[k]\n\t"
+      "lsl   %[t], %[w2], %[nk]\n\t"
+      "orr   %[w1], %[w1], %[t]\n\t"
+      "lsr   %[w2], %[w2], %[k]\n\t"
+      "lsl   %[t], %[w3], %[nk]\n\t"
+      "orr   %[w2], %[w2], %[t]\n\t"
+      "asr   %[sign], %[src], #31\n\t"
+      "asr   %[t], %[w3], %[k]\n\t"
+      "mov   %[overflow], #0\n\t"
+      "cmp   %[t], %[w2], asr #31\n\t"
+      "itttt ne\n\t"
+      "mvnne %[w1], %[sign]\n\t"
+      "eorne %[w2], %[sign], #0x80000000\n\t"
+      "mvnne %[w2], %[w2]\n\t"
+      "movne %[overflow], #1"
+      : [w1] "+&r"(w1), [w2] "+&r"(w2), [w3] "+&r"(w3), [t] "=&r"(t), [sign] "=&r"(sign),
+        [overflow] "=&r"(overflow)
+      : [w0] "r"(w0), [src] "r"(sign_source), [k] "r"(k), [nk] "r"(k_complement),
+        [hm1] "r"(half_minus_one)
+      : "cc");
+  record_fixed_status(overflow != 0U, FixedStatus::overflow);
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(w2) << 32U) | w1);
+}
+
+// Armv7E-M, saturating, 36 <= shift <= 62: p0 + p1 + p2 (or p0 - p1 for kDifference) of the
+// signed products p_i = a_i b_i, summed modulo 2^128 in 32-bit words with ADDS/ADCS (SUBS/SBCS),
+// then rounded and narrowed by armv7em_round_narrow: the same bits as
+// round_wrapped_sum_of_products_two_word. Its saturation sign comes from G = sum (p_i >> 65),
+// here from G' = sum +-(w3_i >> 1) (w3_i the top word of p_i, |w3_i| <= 2^30, so G' fits 32
+// bits): each term is within one of p_i / 2^97, so S / 2^97 lies within 3 of G', while a sum
+// that overflows has |S| / 2^97 >= 2^(shift-34) - 2^-34 >= 4 - 2^-34 for shift >= 36; G' then has
+// the sign of S.
+template <bool kDifference>
+[[nodiscard]] SINS_FIXED_INLINE inline std::int64_t armv7em_dot_two_word(
+    std::int64_t a0, std::int64_t b0, std::int64_t a1, std::int64_t b1, std::int64_t a2,
+    std::int64_t b2, unsigned shift) {
+  const U128 p0 = signed_wide_mul(a0, b0);
+  auto s0 = static_cast<std::uint32_t>(p0.lo);
+  auto s1 = static_cast<std::uint32_t>(p0.lo >> 32U);
+  auto s2 = static_cast<std::uint32_t>(p0.hi);
+  auto s3 = static_cast<std::uint32_t>(p0.hi >> 32U);
+  auto g = static_cast<std::uint32_t>(static_cast<std::int32_t>(s3) >> 1);
+  // The 128-bit sum in one carry chain; the top words for G' in C++ (an ADD with ASR #1). Only
+  // the first three words are written before an input is read: they are early-clobber.
+  const auto accumulate = [&](const U128& p, bool subtract) {
+    const auto q0 = static_cast<std::uint32_t>(p.lo);
+    const auto q1 = static_cast<std::uint32_t>(p.lo >> 32U);
+    const auto q2 = static_cast<std::uint32_t>(p.hi);
+    const auto q3 = static_cast<std::uint32_t>(p.hi >> 32U);
+    if (subtract) {
+      asm("subs  %[s0], %[s0], %[q0]\n\t"
+          "sbcs  %[s1], %[s1], %[q1]\n\t"
+          "sbcs  %[s2], %[s2], %[q2]\n\t"
+          "sbc   %[s3], %[s3], %[q3]"
+          : [s0] "+&r"(s0), [s1] "+&r"(s1), [s2] "+&r"(s2), [s3] "+r"(s3)
+          : [q0] "r"(q0), [q1] "r"(q1), [q2] "r"(q2), [q3] "r"(q3)
+          : "cc");
+      g = static_cast<std::uint32_t>(
+          g - static_cast<std::uint32_t>(static_cast<std::int32_t>(q3) >> 1));
+    } else {
+      asm("adds  %[s0], %[s0], %[q0]\n\t"
+          "adcs  %[s1], %[s1], %[q1]\n\t"
+          "adcs  %[s2], %[s2], %[q2]\n\t"
+          "adc   %[s3], %[s3], %[q3]"
+          : [s0] "+&r"(s0), [s1] "+&r"(s1), [s2] "+&r"(s2), [s3] "+r"(s3)
+          : [q0] "r"(q0), [q1] "r"(q1), [q2] "r"(q2), [q3] "r"(q3)
+          : "cc");
+      g = static_cast<std::uint32_t>(
+          g + static_cast<std::uint32_t>(static_cast<std::int32_t>(q3) >> 1));
+    }
+  };
+  accumulate(signed_wide_mul(a1, b1), kDifference);
+  if constexpr (!kDifference) {
+    accumulate(signed_wide_mul(a2, b2), false);
+  } else {
+    (void)a2;
+    (void)b2;
+  }
+  return armv7em_round_narrow(s0, s1, s2, s3, g, shift);
+}
+#endif
+
 // The signed form of mul_raw on the portable U128, for 64-bit operands and result: about a third
 // of the instructions of the magnitude form on the Cortex-M4F. `shift` is 0..126.
 template <class Overflow>
@@ -343,54 +451,15 @@ template <class Overflow>
                                                                         unsigned shift) {
 #if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
   // Armv7E-M, saturating, 32 < shift < 64 (every q64 product): after signed_wide_mul's product,
-  // rounding, shift, overflow test and saturation in one block, in 32-bit words w3:w2:w1:w0, with
-  // k = shift - 32:
-  //   round: add 2^(shift-1) - 1 + b, b = bit k of w1 (sar_round_even's rule): 2^(k-1) - 1 to
-  //          w1 and 2^32 - 1 + b to w0, whose carry is (w0 != 0 or b = 1);
-  //   shift: lo = w1 >> k | w2 << (32 - k), hi = w2 >> k | w3 << (32 - k);
-  //   fits iff w3 >> k (arithmetic) is the sign extension of hi, else the bound of w3's sign.
-  // The same bits as the portable form below, with shifts by registers (no immediates needed).
+  // rounding, shift, overflow test and saturation in one block (armv7em_round_narrow, with the
+  // product's own sign).
   if constexpr (Overflow::saturates) {
     if (!std::is_constant_evaluated() && shift > 32U && shift < 64U) {
       const U128 p = signed_wide_mul(a, b);
-      auto w0 = static_cast<std::uint32_t>(p.lo);
-      auto w1 = static_cast<std::uint32_t>(p.lo >> 32U);
-      auto w2 = static_cast<std::uint32_t>(p.hi);
-      auto w3 = static_cast<std::uint32_t>(p.hi >> 32U);
-      const std::uint32_t k = shift - 32U;
-      const std::uint32_t k_complement = 32U - k;
-      const std::uint32_t half_minus_one = (std::uint32_t{1} << (k - 1U)) - 1U;
-      std::uint32_t t = 0;
-      std::uint32_t sign = 0;
-      std::uint32_t overflow = 0;
-      asm("lsr   %[t], %[w1], %[k]\n\t"
-          "and   %[t], %[t], #1\n\t"
-          "orr   %[t], %[t], %[w0]\n\t"
-          "cmp   %[t], #1\n\t"
-          "adcs  %[w1], %[w1], %[hm1]\n\t"
-          "adcs  %[w2], %[w2], #0\n\t"
-          "adc   %[w3], %[w3], #0\n\t"
-          "lsr   %[w1], %[w1], %[k]\n\t"
-          "lsl   %[t], %[w2], %[nk]\n\t"
-          "orr   %[w1], %[w1], %[t]\n\t"
-          "lsr   %[w2], %[w2], %[k]\n\t"
-          "lsl   %[t], %[w3], %[nk]\n\t"
-          "orr   %[w2], %[w2], %[t]\n\t"
-          "asr   %[sign], %[w3], #31\n\t"
-          "asr   %[t], %[w3], %[k]\n\t"
-          "mov   %[overflow], #0\n\t"
-          "cmp   %[t], %[w2], asr #31\n\t"
-          "itttt ne\n\t"
-          "mvnne %[w1], %[sign]\n\t"
-          "eorne %[w2], %[sign], #0x80000000\n\t"
-          "mvnne %[w2], %[w2]\n\t"
-          "movne %[overflow], #1"
-          : [w1] "+&r"(w1), [w2] "+&r"(w2), [w3] "+&r"(w3), [t] "=&r"(t), [sign] "=&r"(sign),
-            [overflow] "=&r"(overflow)
-          : [w0] "r"(w0), [k] "r"(k), [nk] "r"(k_complement), [hm1] "r"(half_minus_one)
-          : "cc");
-      record_fixed_status(overflow != 0U, FixedStatus::overflow);
-      return static_cast<std::int64_t>((static_cast<std::uint64_t>(w2) << 32U) | w1);
+      const auto w3 = static_cast<std::uint32_t>(p.hi >> 32U);
+      return armv7em_round_narrow(static_cast<std::uint32_t>(p.lo),
+                                  static_cast<std::uint32_t>(p.lo >> 32U),
+                                  static_cast<std::uint32_t>(p.hi), w3, w3, shift);
     }
   }
 #endif
@@ -804,6 +873,21 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
     const std::int64_t a[3] = {a0.raw(), a1.raw(), a2.raw()};
     const std::int64_t b[3] = {b0.raw(), b1.raw(), b2.raw()};
     if constexpr (std::is_same_v<SR, std::int64_t> && shift >= 4 && shift <= 62) {
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+      // Armv7E-M: the sums of fixed_dot3 and fixed_difference_of_products in assembly.
+      if constexpr (OR::saturates && shift >= 36) {
+        if (!std::is_constant_evaluated() && !subtract[0] && !subtract[2]) {
+          if (!subtract[1]) {
+            return R::from_raw(
+                armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
+          }
+          if (a[2] == 0 || b[2] == 0) {
+            return R::from_raw(
+                armv7em_dot_two_word<true>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
+          }
+        }
+      }
+#endif
       return R::from_raw(
           round_wrapped_sum_of_products_two_word<OR>(a, b, static_cast<unsigned>(shift), subtract));
     } else {
