@@ -1,12 +1,14 @@
-// The Cortex-M4F's q64 product and dot products (the Armv7E-M assembly of sins/scalar/fixed.hpp:
-// signed_wide_mul, mul_raw_two_word, armv7em_dot_two_word) against the portable two-word
-// arithmetic they replace, on the target. Products: random operands of every magnitude and sign,
-// every shift from 33 to 63, operands at the ends of the range (saturation in both directions)
-// and rounding ties. Sums a0 b0 + a1 b1 + a2 b2 and differences a0 b0 - a1 b1: random operands,
-// every shift from 36 to 62, sums that cancel, that overflow in either direction or wrap modulo
-// 2^128 (three products of 2^126), and ties; each against round_wrapped_sum_of_products_two_word
-// and round_sum_of_products_portable. Prints the counts and exits with status 1 on the first
-// mismatch, which it prints.
+// The Cortex-M4F's q64 products, dot products and additions (the Armv7E-M assembly of
+// sins/scalar/fixed.hpp: signed_wide_mul, mul_raw_two_word, armv7em_dot_two_word,
+// armv7em_add_saturate) against the portable two-word arithmetic they replace, on the target.
+// Products: random operands of every magnitude and sign, every shift from 33 to 63, operands at
+// the ends of the range (saturation in both directions) and rounding ties. Sums a0 b0 + a1 b1 +
+// a2 b2 and differences a0 b0 - a1 b1: random operands, every shift from 36 to 62, sums that
+// cancel, that overflow in either direction or wrap modulo 2^128 (three products of 2^126), and
+// ties; each against round_wrapped_sum_of_products_two_word and round_sum_of_products_portable.
+// Saturating additions and subtractions (armv7em_add_saturate behind Fixed's operators): random
+// operands near the range's ends and the edge operands. Prints the counts and exits with status 1
+// on the first mismatch, which it prints.
 #include <cstdint>
 
 #include "golden_case.hpp"
@@ -122,6 +124,46 @@ bool check_dot(const std::int64_t (&a)[3], const std::int64_t (&b)[3], unsigned 
   return false;
 }
 
+std::uint64_t additions = 0;
+
+// a + b and a - b through Fixed's operators (the assembly on the target) against the portable
+// rule: the wrapped two's-complement result, or on a signed overflow the bound of a's sign.
+bool check_add(std::int64_t a, std::int64_t b) {
+  using Q = sins::Fixed<std::int64_t, 60>;
+  using u64 = std::uint64_t;
+  for (int subtract = 0; subtract < 2; ++subtract) {
+    ++additions;
+    const auto ua = static_cast<u64>(a);
+    const auto ub = static_cast<u64>(b);
+    const u64 wrapped = subtract != 0 ? ua - ub : ua + ub;
+    const bool want_overflow = subtract != 0 ? (((ua ^ ub) & (ua ^ wrapped)) >> 63U) != 0U
+                                             : (((ua ^ wrapped) & (ub ^ wrapped)) >> 63U) != 0U;
+    const u64 bound = 0x7FFFFFFFFFFFFFFFULL + (ua >> 63U);
+    const auto want = static_cast<std::int64_t>(want_overflow ? bound : wrapped);
+    sins::clear_fixed_status();
+    const Q x = Q::from_raw(a);
+    const Q y = Q::from_raw(b);
+    const std::int64_t got = (subtract != 0 ? x - y : x + y).raw();
+    const bool got_overflow = sins::fixed_status() != 0U;
+    if (got != want || got_overflow != want_overflow) {
+      sins::golden::Line()
+          .text(subtract != 0 ? "mismatch a - b, a=" : "mismatch a + b, a=")
+          .hex(ua, 16)
+          .text(" b=")
+          .hex(ub, 16)
+          .text(" got=")
+          .hex(static_cast<u64>(got), 16)
+          .text(got_overflow ? " (overflow)" : "")
+          .text(" want=")
+          .hex(static_cast<u64>(want), 16)
+          .text(want_overflow ? " (overflow)" : "")
+          .emit();
+      return false;
+    }
+  }
+  return true;
+}
+
 bool check_dots(Random& rng) {
   constexpr std::int64_t kMax = 0x7FFFFFFFFFFFFFFFLL;
   constexpr std::int64_t kMin = -kMax - 1;
@@ -229,12 +271,28 @@ int main() {
   if (!check_dots(rng)) {
     return 1;
   }
+  for (int i = 0; i < 100000; ++i) {
+    const auto a = static_cast<std::int64_t>(rng.next()) >> (rng.next() % 4U);
+    const auto b = static_cast<std::int64_t>(rng.next()) >> (rng.next() % 4U);
+    if (!check_add(a, b)) {
+      return 1;
+    }
+  }
+  for (const std::int64_t a : kEdges) {
+    for (const std::int64_t b : kEdges) {
+      if (!check_add(a, b)) {
+        return 1;
+      }
+    }
+  }
   sins::golden::Line()
       .text("fixed_mul: ")
       .number(products)
       .text(" q64 products and ")
       .number(sums)
-      .text(" sums and differences of products equal the portable two-word arithmetic")
+      .text(" sums and differences of products, and ")
+      .number(additions)
+      .text(" sums and differences equal the portable two-word arithmetic")
       .emit();
   return 0;
 }

@@ -443,6 +443,52 @@ template <bool kDifference>
 }
 #endif
 
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+// Armv7E-M: a + b (a - b for kSubtract) of 64-bit fixed-point raw values, saturating: one
+// ADDS/ADCS (SUBS/SBCS) pair, whose V flag is the signed overflow, and on overflow the bound of
+// a's sign (the only direction an overflowing sum or difference can take) by four conditional
+// instructions. The same bits and status as Fixed's portable operator+ and operator-.
+template <bool kSubtract>
+[[nodiscard]] SINS_FIXED_INLINE inline std::int64_t armv7em_add_saturate(std::int64_t a,
+                                                                         std::int64_t b) {
+  auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(a));
+  auto hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(a) >> 32U);
+  const auto b_lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(b));
+  const auto b_hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(b) >> 32U);
+  std::uint32_t sign = 0;
+  std::uint32_t overflow = 0;
+  if constexpr (kSubtract) {
+    asm("asr   %[sign], %[hi], #31\n\t"
+        "subs  %[lo], %[lo], %[b_lo]\n\t"
+        "sbcs  %[hi], %[hi], %[b_hi]\n\t"
+        "mov   %[overflow], #0\n\t"
+        "itttt vs\n\t"
+        "mvnvs %[lo], %[sign]\n\t"
+        "eorvs %[hi], %[sign], #0x80000000\n\t"
+        "mvnvs %[hi], %[hi]\n\t"
+        "movvs %[overflow], #1"
+        : [lo] "+&r"(lo), [hi] "+&r"(hi), [sign] "=&r"(sign), [overflow] "=&r"(overflow)
+        : [b_lo] "r"(b_lo), [b_hi] "r"(b_hi)
+        : "cc");
+  } else {
+    asm("asr   %[sign], %[hi], #31\n\t"
+        "adds  %[lo], %[lo], %[b_lo]\n\t"
+        "adcs  %[hi], %[hi], %[b_hi]\n\t"
+        "mov   %[overflow], #0\n\t"
+        "itttt vs\n\t"
+        "mvnvs %[lo], %[sign]\n\t"
+        "eorvs %[hi], %[sign], #0x80000000\n\t"
+        "mvnvs %[hi], %[hi]\n\t"
+        "movvs %[overflow], #1"
+        : [lo] "+&r"(lo), [hi] "+&r"(hi), [sign] "=&r"(sign), [overflow] "=&r"(overflow)
+        : [b_lo] "r"(b_lo), [b_hi] "r"(b_hi)
+        : "cc");
+  }
+  record_fixed_status(overflow != 0U, FixedStatus::overflow);
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(hi) << 32U) | lo);
+}
+#endif
+
 // The signed form of mul_raw on the portable U128, for 64-bit operands and result: about a third
 // of the instructions of the magnitude form on the Cortex-M4F. `shift` is 0..126.
 template <class Overflow>
@@ -613,6 +659,13 @@ class Fixed {
   friend constexpr bool operator>=(Fixed a, Fixed b) { return a.raw_ >= b.raw_; }
 
   [[nodiscard]] friend constexpr Fixed operator+(Fixed a, Fixed b) {
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+    if constexpr (std::is_same_v<Storage, std::int64_t> && Overflow::saturates) {
+      if (!std::is_constant_evaluated()) {
+        return from_raw(detail::armv7em_add_saturate<false>(a.raw_, b.raw_));
+      }
+    }
+#endif
     using U = detail::UnsignedOf<Storage>;
     const U sum = static_cast<U>(static_cast<U>(a.raw_) + static_cast<U>(b.raw_));
     // Overflow iff both operands have the same sign and the sum's sign differs.
@@ -622,6 +675,13 @@ class Fixed {
   }
 
   [[nodiscard]] friend constexpr Fixed operator-(Fixed a, Fixed b) {
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+    if constexpr (std::is_same_v<Storage, std::int64_t> && Overflow::saturates) {
+      if (!std::is_constant_evaluated()) {
+        return from_raw(detail::armv7em_add_saturate<true>(a.raw_, b.raw_));
+      }
+    }
+#endif
     using U = detail::UnsignedOf<Storage>;
     const U diff = static_cast<U>(static_cast<U>(a.raw_) - static_cast<U>(b.raw_));
     // Overflow iff the operands have different signs and the difference's sign differs from a's.
@@ -637,7 +697,9 @@ class Fixed {
     return checked(a.raw_ == std::numeric_limits<Storage>::min(), false, negated);
   }
 
-  [[nodiscard]] constexpr Fixed operator+() const { return *this; }
+  [[nodiscard]] constexpr Fixed operator+() const {
+    return *this;
+  }
 
   [[nodiscard]] SINS_FIXED_INLINE friend constexpr Fixed operator*(Fixed a, Fixed b) {
     return from_raw(detail::mul_raw<wide_type, Storage, Overflow>(a.raw_, b.raw_, FracBits,
@@ -649,10 +711,18 @@ class Fixed {
                                                                   FracBits, FracBits));
   }
 
-  constexpr Fixed& operator+=(Fixed b) { return *this = *this + b; }
-  constexpr Fixed& operator-=(Fixed b) { return *this = *this - b; }
-  constexpr Fixed& operator*=(Fixed b) { return *this = *this * b; }
-  constexpr Fixed& operator/=(Fixed b) { return *this = *this / b; }
+  constexpr Fixed& operator+=(Fixed b) {
+    return *this = *this + b;
+  }
+  constexpr Fixed& operator-=(Fixed b) {
+    return *this = *this - b;
+  }
+  constexpr Fixed& operator*=(Fixed b) {
+    return *this = *this * b;
+  }
+  constexpr Fixed& operator/=(Fixed b) {
+    return *this = *this / b;
+  }
 
  private:
   // Result of an addition, subtraction or negation: the two's-complement bits `wrapped`, or on
