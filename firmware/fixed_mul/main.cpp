@@ -3,7 +3,7 @@
 // armv7em_add_saturate) against the portable two-word arithmetic they replace, on the target.
 // Products: random operands of every magnitude and sign, every shift from 33 to 63, operands at
 // the ends of the range (saturation in both directions) and rounding ties. Sums a0 b0 + a1 b1 +
-// a2 b2 and differences a0 b0 - a1 b1: random operands, every shift from 36 to 62, sums that
+// a2 b2 (shifts 36 to 62) and differences a0 b0 - a1 b1 (36 to 63): random operands, sums that
 // cancel, that overflow in either direction or wrap modulo 2^128 (three products of 2^126), and
 // ties; each against round_wrapped_sum_of_products_two_word and round_sum_of_products_portable.
 // Saturating additions and subtractions (armv7em_add_saturate behind Fixed's operators): random
@@ -93,13 +93,16 @@ bool check_dot(const std::int64_t (&a)[3], const std::int64_t (&b)[3], unsigned 
                  : d::armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b2, shift);
   const bool got_overflow = sins::fixed_status() != 0U;
   sins::clear_fixed_status();
-  const std::int64_t wrapped =
-      d::round_wrapped_sum_of_products_two_word<sins::saturate>(a, bb, shift, subtract);
-  const bool wrapped_overflow = sins::fixed_status() != 0U;
-  sins::clear_fixed_status();
   const std::int64_t portable =
       d::round_sum_of_products_portable<std::int64_t, sins::saturate>(a, bb, shift, subtract);
   const bool portable_overflow = sins::fixed_status() != 0U;
+  // The wrapped form holds for shifts up to 62 (at 63 only the portable one is the reference).
+  sins::clear_fixed_status();
+  const std::int64_t wrapped =
+      shift <= 62U
+          ? d::round_wrapped_sum_of_products_two_word<sins::saturate>(a, bb, shift, subtract)
+          : portable;
+  const bool wrapped_overflow = shift <= 62U ? sins::fixed_status() != 0U : portable_overflow;
   if (got == wrapped && got == portable && got_overflow == wrapped_overflow &&
       got_overflow == portable_overflow) {
     return true;
@@ -174,8 +177,10 @@ bool check_dots(Random& rng) {
       a[k] = static_cast<std::int64_t>(rng.next()) >> (rng.next() % 64U);
       b[k] = static_cast<std::int64_t>(rng.next()) >> (rng.next() % 64U);
     }
-    const auto shift = static_cast<unsigned>(36U + rng.next() % 27U);
-    if (!check_dot(a, b, shift, (i & 1) != 0)) {
+    // Sums at shifts 36..62, differences at 36..63.
+    const bool difference = (i & 1) != 0;
+    const auto shift = static_cast<unsigned>(36U + rng.next() % (difference ? 28U : 27U));
+    if (!check_dot(a, b, shift, difference)) {
       return false;
     }
     // Cancellation: the second product nearly the negative of the first (or, for a difference,
@@ -185,7 +190,7 @@ bool check_dots(Random& rng) {
     const std::int64_t e[3] = {
         b[0], static_cast<std::int64_t>(static_cast<std::uint64_t>(b[0]) ^ (rng.next() & 0xFFFFU)),
         b[2] >> 40U};
-    if (!check_dot(c, e, shift, (i & 2) != 0)) {
+    if (!check_dot(c, e, shift > 62U ? 62U : shift, (i & 2) != 0)) {
       return false;
     }
   }
@@ -198,7 +203,8 @@ bool check_dots(Random& rng) {
                                      kMin,
                                      0x100000000LL,
                                      -0x100000000LL};
-  for (unsigned shift = 36U; shift <= 62U; ++shift) {
+  for (unsigned shift = 36U; shift <= 63U; ++shift) {
+    // Differences at every shift, sums up to 62.
     for (const std::int64_t x : kEdges) {
       for (const std::int64_t y : kEdges) {
         for (const std::int64_t z : kEdges) {
@@ -207,8 +213,11 @@ bool check_dots(Random& rng) {
           const std::int64_t a[3] = {x, y, z};
           const std::int64_t b[3] = {y, z, x};
           const std::int64_t all_min[3] = {kMin, kMin, kMin};
-          if (!check_dot(a, b, shift, false) || !check_dot(a, b, shift, true) ||
-              !check_dot(a, a, shift, false) || !check_dot(all_min, all_min, shift, false)) {
+          if (!check_dot(a, b, shift, true) || !check_dot(a, a, shift, true)) {
+            return false;
+          }
+          if (shift <= 62U && (!check_dot(a, b, shift, false) || !check_dot(a, a, shift, false) ||
+                               !check_dot(all_min, all_min, shift, false))) {
             return false;
           }
         }
@@ -221,7 +230,7 @@ bool check_dots(Random& rng) {
       const std::int64_t b[3] = {std::int64_t{1} << 32, 0, 0};
       const std::int64_t c[3] = {tie, tie, 0};
       const std::int64_t e[3] = {std::int64_t{1} << 32, std::int64_t{1} << 31, 0};
-      if (!check_dot(a, b, shift, false) || !check_dot(c, e, shift, false) ||
+      if ((shift <= 62U && (!check_dot(a, b, shift, false) || !check_dot(c, e, shift, false))) ||
           !check_dot(c, e, shift, true)) {
         return false;
       }

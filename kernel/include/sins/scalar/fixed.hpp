@@ -385,14 +385,15 @@ template <class Overflow>
   return static_cast<std::int64_t>((static_cast<std::uint64_t>(w2) << 32U) | w1);
 }
 
-// Armv7E-M, saturating, 36 <= shift <= 62: p0 + p1 + p2 (or p0 - p1 for kDifference) of the
-// signed products p_i = a_i b_i, summed modulo 2^128 in 32-bit words with ADDS/ADCS (SUBS/SBCS),
-// then rounded and narrowed by armv7em_round_narrow: the same bits as
-// round_wrapped_sum_of_products_two_word. Its saturation sign comes from G = sum (p_i >> 65),
-// here from G' = sum +-(w3_i >> 1) (w3_i the top word of p_i, |w3_i| <= 2^30, so G' fits 32
-// bits): each term is within one of p_i / 2^97, so S / 2^97 lies within 3 of G', while a sum
-// that overflows has |S| / 2^97 >= 2^(shift-34) - 2^-34 >= 4 - 2^-34 for shift >= 36; G' then has
-// the sign of S.
+// Armv7E-M, saturating: p0 + p1 + p2 for 36 <= shift <= 62, or p0 - p1 for kDifference and
+// 36 <= shift <= 63, of the signed products p_i = a_i b_i, summed modulo 2^128 in 32-bit words
+// with ADDS/ADCS (SUBS/SBCS), then rounded and narrowed by armv7em_round_narrow: the same bits as
+// round_wrapped_sum_of_products_two_word (and, for a difference, which cannot wrap since
+// |p0 - p1| < 2^127, as round_sum_of_products_portable at shift 63). Its saturation sign comes from
+// G = sum (p_i >> 65), here from G' = sum +-(w3_i >> 1) (w3_i the top word of p_i, |w3_i| <= 2^30,
+// so G' fits 32 bits): each term is within one of p_i / 2^97, so S / 2^97 lies within 3 of G',
+// while a sum that overflows has |S| / 2^97 >= 2^(shift-34) - 2^-34 >= 4 - 2^-34 for shift >= 36;
+// G' then has the sign of S.
 template <bool kDifference>
 [[nodiscard]] SINS_FIXED_INLINE inline std::int64_t armv7em_dot_two_word(
     std::int64_t a0, std::int64_t b0, std::int64_t a1, std::int64_t b1, std::int64_t a2,
@@ -942,22 +943,23 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
   if constexpr (std::is_void_v<I>) {
     const std::int64_t a[3] = {a0.raw(), a1.raw(), a2.raw()};
     const std::int64_t b[3] = {b0.raw(), b1.raw(), b2.raw()};
-    if constexpr (std::is_same_v<SR, std::int64_t> && shift >= 4 && shift <= 62) {
 #if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
-      // Armv7E-M: the sums of fixed_dot3 and fixed_difference_of_products in assembly.
-      if constexpr (OR::saturates && shift >= 36) {
-        if (!std::is_constant_evaluated() && !subtract[0] && !subtract[2]) {
-          if (!subtract[1]) {
-            return R::from_raw(
-                armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
-          }
-          if (a[2] == 0 || b[2] == 0) {
-            return R::from_raw(
-                armv7em_dot_two_word<true>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
-          }
+    // Armv7E-M: the sums of fixed_dot3 (shift <= 62, see round_wrapped_sum_of_products) and the
+    // differences of fixed_difference_of_products (shift <= 63: two products never wrap) in
+    // assembly.
+    if constexpr (std::is_same_v<SR, std::int64_t> && OR::saturates && shift >= 36 && shift <= 63) {
+      if (!std::is_constant_evaluated() && !subtract[0] && !subtract[2]) {
+        if (!subtract[1] && shift <= 62) {
+          return R::from_raw(
+              armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
+        }
+        if (subtract[1] && (a[2] == 0 || b[2] == 0)) {
+          return R::from_raw(armv7em_dot_two_word<true>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
         }
       }
+    }
 #endif
+    if constexpr (std::is_same_v<SR, std::int64_t> && shift >= 4 && shift <= 62) {
       return R::from_raw(
           round_wrapped_sum_of_products_two_word<OR>(a, b, static_cast<unsigned>(shift), subtract));
     } else {
