@@ -1,14 +1,14 @@
 // The Cortex-M4F's q64 products, dot products and additions (the Armv7E-M assembly of
-// sins/scalar/fixed.hpp: signed_wide_mul, mul_raw_two_word, armv7em_dot_two_word,
-// armv7em_add_saturate) against the portable two-word arithmetic they replace, on the target.
-// Products: random operands of every magnitude and sign, every shift from 33 to 63, operands at
-// the ends of the range (saturation in both directions) and rounding ties. Sums a0 b0 + a1 b1 +
-// a2 b2 (shifts 36 to 62) and differences a0 b0 - a1 b1 (36 to 63): random operands, sums that
-// cancel, that overflow in either direction or wrap modulo 2^128 (three products of 2^126), and
-// ties; each against round_wrapped_sum_of_products_two_word and round_sum_of_products_portable.
-// Saturating additions and subtractions (armv7em_add_saturate behind Fixed's operators): random
-// operands near the range's ends and the edge operands. Prints the counts and exits with status 1
-// on the first mismatch, which it prints.
+// sins/scalar/fixed.hpp and wide_int.hpp: wide_mul, signed_wide_mul, mul_raw_two_word,
+// armv7em_dot_two_word, armv7em_add_saturate) against the portable two-word arithmetic they
+// replace, on the target. Products: random operands of every magnitude and sign, every shift from
+// 33 to 63, operands at the ends of the range (saturation in both directions) and rounding ties.
+// Sums a0 b0 + a1 b1 + a2 b2 (shifts 36 to 62) and differences a0 b0 - a1 b1 (36 to 63): random
+// operands, sums that cancel, that overflow in either direction or wrap modulo 2^128 (three
+// products of 2^126), and ties; each against round_wrapped_sum_of_products_two_word and
+// round_sum_of_products_portable. Saturating additions and subtractions (armv7em_add_saturate
+// behind Fixed's operators): random operands near the range's ends and the edge operands. Prints
+// the counts and exits with status 1 on the first mismatch, which it prints.
 #include <cstdint>
 
 #include "golden_case.hpp"
@@ -25,11 +25,23 @@ struct PortableProduct {
   bool overflow;
 };
 
+// The unsigned 64 x 64 -> 128-bit product from four 32 x 32 -> 64-bit products in C++ (the
+// portable form of d::wide_mul, which the target takes from UMULL and UMAAL).
+d::U128 portable_wide_mul(std::uint64_t a, std::uint64_t b) {
+  constexpr std::uint64_t kMask32 = 0xFFFFFFFFU;
+  const std::uint64_t ll = (a & kMask32) * (b & kMask32);
+  const std::uint64_t lh = (a & kMask32) * (b >> 32U);
+  const std::uint64_t hl = (a >> 32U) * (b & kMask32);
+  const std::uint64_t hh = (a >> 32U) * (b >> 32U);
+  const std::uint64_t mid = (ll >> 32U) + (lh & kMask32) + (hl & kMask32);
+  return {hh + (lh >> 32U) + (hl >> 32U) + (mid >> 32U), (mid << 32U) | (ll & kMask32)};
+}
+
 PortableProduct portable_product(std::int64_t a, std::int64_t b, unsigned shift) {
   using u64 = std::uint64_t;
   const auto ua = static_cast<u64>(a);
   const auto ub = static_cast<u64>(b);
-  d::U128 p = d::wide_mul<d::U128>(ua, ub);
+  d::U128 p = portable_wide_mul(ua, ub);
   p.hi = p.hi - (ub & d::sign_word(ua)) - (ua & d::sign_word(ub));
   const d::U128 q = d::sar_round_even(p, shift);
   const bool overflow = q.hi != d::sign_word(q.lo);
@@ -51,6 +63,17 @@ std::uint64_t products = 0;
 
 bool check(std::int64_t a, std::int64_t b, unsigned shift) {
   ++products;
+  const auto ua = static_cast<std::uint64_t>(a);
+  const auto ub = static_cast<std::uint64_t>(b);
+  if (!(d::wide_mul<d::U128>(ua, ub) == portable_wide_mul(ua, ub))) {
+    sins::golden::Line()
+        .text("mismatch in the unsigned product a=")
+        .hex(ua, 16)
+        .text(" b=")
+        .hex(ub, 16)
+        .emit();
+    return false;
+  }
   sins::clear_fixed_status();
   const std::int64_t got = d::mul_raw_two_word<sins::saturate>(a, b, shift);
   const bool got_overflow = sins::fixed_status() != 0U;

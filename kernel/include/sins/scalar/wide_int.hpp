@@ -124,6 +124,26 @@ template <class W, class N>
 requires std::is_same_v<W, U128>
 [[nodiscard]] SINS_FIXED_INLINE constexpr U128 wide_mul(N a, N b) {
   static_assert(std::is_same_v<N, std::uint64_t>);
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+  // Armv7E-M: UMULL and UMAAL (which adds two 32-bit words to a 32 x 32 -> 64 product without a
+  // carry out), the same four partial products as below:
+  //   w1:w0 = a0 b0;  w3:w2 = a0 b1;  w2:w1 = a1 b0 + w1 + w2;  w3:w2 = a1 b1 + w2 + w3.
+  if (!std::is_constant_evaluated()) {
+    std::uint32_t w0 = 0;
+    std::uint32_t w1 = 0;
+    std::uint32_t w2 = 0;
+    std::uint32_t w3 = 0;
+    asm("umull %[w0], %[w1], %[a0], %[b0]\n\t"
+        "umull %[w2], %[w3], %[a0], %[b1]\n\t"
+        "umaal %[w1], %[w2], %[a1], %[b0]\n\t"
+        "umaal %[w2], %[w3], %[a1], %[b1]"
+        : [w0] "=&r"(w0), [w1] "=&r"(w1), [w2] "=&r"(w2), [w3] "=&r"(w3)
+        : [a0] "r"(static_cast<std::uint32_t>(a)), [a1] "r"(static_cast<std::uint32_t>(a >> 32U)),
+          [b0] "r"(static_cast<std::uint32_t>(b)), [b1] "r"(static_cast<std::uint32_t>(b >> 32U)));
+    return {(static_cast<std::uint64_t>(w3) << 32U) | w2,
+            (static_cast<std::uint64_t>(w1) << 32U) | w0};
+  }
+#endif
   constexpr std::uint64_t kMask32 = 0xFFFFFFFFU;
   const std::uint64_t a_lo = a & kMask32;
   const std::uint64_t a_hi = a >> 32U;
