@@ -5,7 +5,8 @@ set(SINS_FIRMWARE_PRESETS f32 f64 q64)
 # exits 0 or 1) and the test TEST that runs it under the cross-compiling emulator.
 function(sins_firmware_check name test source)
   add_executable(${name} ${source} ${PROJECT_SOURCE_DIR}/tests/golden/runner/io_semihost.cpp)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/golden/runner)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/golden/runner
+                                             ${PROJECT_SOURCE_DIR}/firmware)
   target_link_libraries(${name} PRIVATE sins::platform_mps2 sins::kernel sins_warnings)
   add_test(NAME ${test} COMMAND ${name})
   set_tests_properties(${test} PROPERTIES LABELS "firmware" TIMEOUT 300)

@@ -11,6 +11,7 @@
 // the counts and exits with status 1 on the first mismatch, which it prints.
 #include <cstdint>
 
+#include "check_random.hpp"
 #include "golden_case.hpp"
 #include "sins/scalar/fixed.hpp"
 
@@ -49,14 +50,9 @@ PortableProduct portable_product(std::int64_t a, std::int64_t b, unsigned shift)
   return {static_cast<std::int64_t>(d::select_bits(overflow, bound, q.lo)), overflow};
 }
 
-struct Random {
-  std::uint64_t state = 0x9E3779B97F4A7C15ULL;
-  std::uint64_t next() {
-    state ^= state >> 12U;
-    state ^= state << 25U;
-    state ^= state >> 27U;
-    return state * 0x2545F4914F6CDD1DULL;
-  }
+// The operands, a fixed sequence.
+struct Random : sins::firmware::CheckRandom {
+  Random() : CheckRandom{0x9E3779B97F4A7C15ULL} {}
 };
 
 std::uint64_t products = 0;

@@ -9,6 +9,7 @@
 #include <bit>
 #include <cstdint>
 
+#include "check_random.hpp"
 #include "golden_case.hpp"
 #include "sins/platform/soft_binary64.hpp"
 
@@ -22,15 +23,9 @@ extern "C" {
 
 namespace {
 
-// xorshift64*: a fixed sequence, the same on every run.
-struct Random {
-  std::uint64_t state = 0x9E3779B97F4A7C15ULL;
-  std::uint64_t next() {
-    state ^= state >> 12U;
-    state ^= state << 25U;
-    state ^= state >> 27U;
-    return state * 0x2545F4914F6CDD1DULL;
-  }
+// The operands, a fixed sequence.
+struct Random : sins::firmware::CheckRandom {
+  Random() : CheckRandom{0x9E3779B97F4A7C15ULL} {}
 };
 
 std::uint64_t with_exponent(Random& rng, std::uint64_t e) {
