@@ -35,6 +35,43 @@ extern "C" {
   return to_double(sb::add(bits_of(a), bits_of(b)));
 }
 
+// Pieces of __aeabi_dadd that both sign paths take, each path its own copy so that neither
+// branches back into the other.
+// b (r3:r2) shifted right by d (r5) < 32, the bits shifted out in the guard word r6 (a register
+// shift by 32 gives 0, so d = 0 leaves r6 = 0).
+#define SINS_DADD_ALIGN_NEAR \
+  "rsb    r7, r5, #32\n"     \
+  "lsl    r6, r2, r7\n"      \
+  "lsr    r2, r2, r5\n"      \
+  "lsl    r7, r3, r7\n"      \
+  "orr    r2, r2, r7\n"      \
+  "lsr    r3, r3, r5\n"
+// The same for 32 <= d < 55: the bits out in r6, the rest below it ORed into its bit 0.
+#define SINS_DADD_ALIGN_FAR \
+  "sub    r7, r5, #32\n"    \
+  "rsb    r8, r7, #32\n"    \
+  "lsl    r6, r3, r8\n"     \
+  "lsr    r3, r3, r7\n"     \
+  "lsl    r8, r2, r8\n"     \
+  "lsr    r2, r2, r7\n"     \
+  "orr    r6, r6, r2\n"     \
+  "mov    r2, r3\n"         \
+  "movs   r3, #0\n"         \
+  "cmp    r8, #0\n"         \
+  "it     ne\n"             \
+  "orrne  r6, r6, #1\n"
+// Round to nearest even by the guard word r6 (C: its bit 31, the round bit; Z: exactly 2^31, a
+// tie, which rounds up iff the significand is odd) and put the exponent e - 1 (r4 holds e) into
+// the high word, where the implicit bit adds 1 and a rounding carry out of the significand one
+// more.
+#define SINS_DADD_ROUND      \
+  "sub    r4, r4, #1\n"      \
+  "cmp    r6, #0x80000000\n" \
+  "it     eq\n"              \
+  "lsrseq r7, r0, #1\n"      \
+  "adcs   r0, r0, #0\n"      \
+  "adc    r1, r1, r4, lsl #20\n"
+
 // a + b, a in r1:r0 and b in r3:r2 (high:low words), the sum in r1:r0; soft_binary64::add's
 // result for every operand pair. Two normal operands with |a| >= |b| after an exchange: r4 holds
 // the exponent e of a, r5 the difference d, lr the sign of the result, r12 the opposite-signs flag
@@ -87,13 +124,7 @@ extern "C" {
       "bmi    50f\n"
       // Same signs. b shifted right by d, the bits shifted out in r6.
       "cmp    r5, #32\n"
-      "bhs    31f\n"
-      "rsb    r7, r5, #32\n"
-      "lsl    r6, r2, r7\n"  // a register shift by 32 gives 0 (d == 0)
-      "lsr    r2, r2, r5\n"
-      "lsl    r7, r3, r7\n"
-      "orr    r2, r2, r7\n"
-      "lsr    r3, r3, r5\n"
+      "bhs    31f\n" SINS_DADD_ALIGN_NEAR
       // A carry into bit 21 goes back by one bit, the bit out ORed into the guard.
       "20:\n"
       "adds   r0, r0, r2\n"
@@ -106,15 +137,8 @@ extern "C" {
       "rrx    r6, r6\n"
       "orr    r6, r6, r7\n"
       "add    r4, r4, #1\n"
-      // Round to nearest even; the implicit bit adds 1 to e - 1 in the exponent field, and a
-      // rounding carry out of the significand one more. Only a sum can overflow.
-      "60:\n"
-      "sub    r4, r4, #1\n"
-      "cmp    r6, #0x80000000\n"  // C: the round bit; Z: a tie
-      "it     eq\n"
-      "lsrseq r7, r0, #1\n"  // a tie rounds up iff the significand is odd
-      "adcs   r0, r0, #0\n"
-      "adc    r1, r1, r4, lsl #20\n"
+      // Round; only a sum can overflow.
+      "60:\n" SINS_DADD_ROUND
       "cmn    r1, #0x100000\n"  // negative iff the exponent field reached 0x7FF
       "bmi    85f\n"
       "orr    r1, r1, lr\n"
@@ -127,32 +151,14 @@ extern "C" {
       "99:\n"
       "pop    {r4, r5, r6, r7, r8, pc}\n"
       // Same signs, 32 <= d < 55: b >> d, the bits out in r6, the rest ORed into its bit 0.
-      "31:\n"
-      "sub    r7, r5, #32\n"
-      "rsb    r8, r7, #32\n"
-      "lsl    r6, r3, r8\n"
-      "lsr    r3, r3, r7\n"
-      "lsl    r8, r2, r8\n"
-      "lsr    r2, r2, r7\n"
-      "orr    r6, r6, r2\n"
-      "mov    r2, r3\n"
-      "movs   r3, #0\n"
-      "cmp    r8, #0\n"
-      "it     ne\n"
-      "orrne  r6, r6, #1\n"
+      "31:\n" SINS_DADD_ALIGN_FAR
       "b      20b\n"
       // Opposite signs.
       "50:\n"
       "cmp    r5, #2\n"
       "blo    70f\n"  // d <= 1: a cancellation
       "cmp    r5, #32\n"
-      "bhs    51f\n"
-      "rsb    r7, r5, #32\n"
-      "lsl    r6, r2, r7\n"
-      "lsr    r2, r2, r5\n"
-      "lsl    r7, r3, r7\n"
-      "orr    r2, r2, r7\n"
-      "lsr    r3, r3, r5\n"
+      "bhs    51f\n" SINS_DADD_ALIGN_NEAR
       // d >= 2: (a, 0) - (b, guard), then at most one bit to the left.
       "52:\n"
       "rsbs   r6, r6, #0\n"
@@ -164,29 +170,12 @@ extern "C" {
       "adcs   r0, r0, r0\n"
       "adc    r1, r1, r1\n"
       "sub    r4, r4, #1\n"
-      // Round to nearest even as above; a difference cannot overflow.
-      "65:\n"
-      "sub    r4, r4, #1\n"
-      "cmp    r6, #0x80000000\n"
-      "it     eq\n"
-      "lsrseq r7, r0, #1\n"
-      "adcs   r0, r0, #0\n"
-      "adc    r1, r1, r4, lsl #20\n"
+      // Round; a difference cannot overflow.
+      "65:\n" SINS_DADD_ROUND
       "orr    r1, r1, lr\n"
       "pop    {r4, r5, r6, r7, r8, pc}\n"
       "51:\n"  // opposite signs, 32 <= d < 55: as for same signs
-      "sub    r7, r5, #32\n"
-      "rsb    r8, r7, #32\n"
-      "lsl    r6, r3, r8\n"
-      "lsr    r3, r3, r7\n"
-      "lsl    r8, r2, r8\n"
-      "lsr    r2, r2, r7\n"
-      "orr    r6, r6, r2\n"
-      "mov    r2, r3\n"
-      "movs   r3, #0\n"
-      "cmp    r8, #0\n"
-      "it     ne\n"
-      "orrne  r6, r6, #1\n"
+      SINS_DADD_ALIGN_FAR
       "b      52b\n"
       // Opposite signs, d <= 1: the difference is exact. For d = 1 one shift left folds the guard
       // (at most its bit 31) into the significand; then the leading one goes back to bit 20 of
@@ -262,6 +251,10 @@ extern "C" {
       "pop    {r4, r5, r6, r7, r8, lr}\n"
       "b      sins_binary64_add_general\n");
 }
+
+#undef SINS_DADD_ALIGN_NEAR
+#undef SINS_DADD_ALIGN_FAR
+#undef SINS_DADD_ROUND
 
 // a - b = a + (-b), and the reverse subtraction b - a = b + (-a): a sign flip (and for the
 // reverse one an exchange of the operands), then the addition.
