@@ -4,9 +4,10 @@
 // defined here, so the linker never pulls it in and no definition is duplicated. The run-time ABI
 // (Arm RTABI32) passes doubles in core registers, hence pcs("aapcs") also under the hard-float ABI.
 //
-// The addition itself is Thumb-2 assembly for two normal operands (the common case on the cycle's
-// path), the same algorithm as sins::platform::soft_binary64::add (see there), and hands every
-// other operand pair to that C++ function, which the host tests against its FPU. The firmware test
+// The addition itself is Thumb-2 assembly for two normal operands below the largest binades (the
+// common case on the cycle's path) and for zeros, the same algorithm as
+// sins::platform::soft_binary64::add (see there), and hands every other operand pair to that C++
+// function, which the host tests against its FPU. The firmware test
 // sins_soft_binary64_check compares the two on the target for every operand class.
 //
 // The multiplication keeps the library's (correctly rounded) routine and puts a shorter path for
@@ -35,226 +36,247 @@ extern "C" {
   return to_double(sb::add(bits_of(a), bits_of(b)));
 }
 
-// Pieces of __aeabi_dadd that both sign paths take, each path its own copy so that neither
-// branches back into the other.
-// b (r3:r2) shifted right by d (r5) < 32, the bits shifted out in the guard word r6 (a register
-// shift by 32 gives 0, so d = 0 leaves r6 = 0).
-#define SINS_DADD_ALIGN_NEAR \
-  "rsb    r7, r5, #32\n"     \
-  "lsl    r6, r2, r7\n"      \
-  "lsr    r2, r2, r5\n"      \
-  "lsl    r7, r3, r7\n"      \
-  "orr    r2, r2, r7\n"      \
-  "lsr    r3, r3, r5\n"
-// The same for 32 <= d < 55: the bits out in r6, the rest below it ORed into its bit 0.
-#define SINS_DADD_ALIGN_FAR \
-  "sub    r7, r5, #32\n"    \
-  "rsb    r8, r7, #32\n"    \
-  "lsl    r6, r3, r8\n"     \
-  "lsr    r3, r3, r7\n"     \
-  "lsl    r8, r2, r8\n"     \
-  "lsr    r2, r2, r7\n"     \
-  "orr    r6, r6, r2\n"     \
-  "mov    r2, r3\n"         \
-  "movs   r3, #0\n"         \
-  "cmp    r8, #0\n"         \
-  "it     ne\n"             \
-  "orrne  r6, r6, #1\n"
-// Round to nearest even by the guard word r6 (C: its bit 31, the round bit; Z: exactly 2^31, a
-// tie, which rounds up iff the significand is odd) and put the exponent e - 1 (r4 holds e) into
-// the high word, where the implicit bit adds 1 and a rounding carry out of the significand one
-// more.
-#define SINS_DADD_ROUND      \
-  "sub    r4, r4, #1\n"      \
-  "cmp    r6, #0x80000000\n" \
-  "it     eq\n"              \
-  "lsrseq r7, r0, #1\n"      \
-  "adcs   r0, r0, #0\n"      \
-  "adc    r1, r1, r4, lsl #20\n"
-
 // a + b, a in r1:r0 and b in r3:r2 (high:low words), the sum in r1:r0; soft_binary64::add's
-// result for every operand pair. Two normal operands with |a| >= |b| after an exchange: r4 holds
-// the exponent e of a, r5 the difference d, lr the sign of the result, r12 the opposite-signs flag
-// (bit 31). The significands (implicit bit at bit 20 of the high word) are aligned with the bits
-// of b shifted out kept in a guard word r6: exactly for d < 32, with the rest ORed into its bit 0
-// beyond (rounding to odd, which keeps the final rounding correct). For d >= 55 the sum rounds to
-// a. Opposite signs with d <= 1 give an exact difference, normalised by counting leading zeros (a
-// subnormal result included); for d >= 2 the difference loses at most one bit position. Rounding to
-// nearest even reads the guard word: its bit 31 is the round bit, a guard word of exactly 2^31 is a
-// tie.
+// result for every operand pair. Two normal operands are ordered by their exponents, and each
+// order has its own copy of the paths (the assembler macro sins_dadd_paths), so no operands are
+// exchanged: r4 holds the larger exponent e, r5 the difference d, lr the sign of the result, r12
+// the opposite-signs flag (bit 31). For d = 0 the order of the significands is not known: a sum
+// does not need it, and a negative difference is negated. The significands (implicit bit at bit 20
+// of the high word) are aligned with the bits of the smaller shifted out kept in a guard word r6:
+// exactly for d < 32, with the rest ORed into its bit 0 beyond (rounding to odd, which keeps the
+// final rounding correct). For d >= 55 the sum rounds to the larger. Opposite signs with d <= 1
+// give an exact difference, normalised by counting leading zeros (a subnormal result included); for
+// d >= 2 the difference loses at most one bit position. Rounding to nearest even reads the guard
+// word: its bit 31 is the round bit, a guard word of exactly 2^31 is a tie. Two zeros, and a zero
+// and a normal operand, are answered here too; every other pair goes to sins_binary64_add_general.
 [[gnu::naked, gnu::pcs("aapcs"), gnu::used]] double __aeabi_dadd(double /*a*/,
                                                                  double /*b*/) noexcept {
-  asm volatile(
-      "push   {r4, r5, r6, r7, r8, lr}\n"
-      // Both exponent fields in 1..2046, else the zero shortcuts or the general routine.
-      "ubfx   r4, r1, #20, #11\n"
-      "ubfx   r5, r3, #20, #11\n"
-      "sub    r6, r4, #1\n"
-      "sub    r7, r5, #1\n"
-      "movw   r12, #2045\n"
-      "cmp    r6, r12\n"
-      "it     ls\n"
-      "cmpls  r7, r12\n"
-      "bhi    90f\n"
-      // |a| >= |b| (magnitudes order as their bit patterns), else exchange a and b; d = ea - eb
-      // first, then for an exchange e = ea - d and -d.
-      "bic    r6, r1, #0x80000000\n"
-      "bic    r7, r3, #0x80000000\n"
-      "subs   r5, r4, r5\n"
-      "cmp    r0, r2\n"
-      "sbcs   r6, r6, r7\n"
-      "bcs    1f\n"
-      "mov    r6, r0\n"
-      "mov    r0, r2\n"
-      "mov    r2, r6\n"
-      "mov    r6, r1\n"
-      "mov    r1, r3\n"
-      "mov    r3, r6\n"
-      "sub    r4, r4, r5\n"
-      "rsb    r5, r5, #0\n"
-      "1:\n"
-      "cmp    r5, #55\n"
-      "bhs    99f\n"  // b below a quarter ulp of a: the sum is a
-      "and    lr, r1, #0x80000000\n"
-      "eors   r12, r1, r3\n"  // N: opposite signs (bfc and orr leave the flags)
-      "bfc    r1, #20, #12\n"
-      "orr    r1, r1, #0x100000\n"
-      "bfc    r3, #20, #12\n"
-      "orr    r3, r3, #0x100000\n"
-      "bmi    50f\n"
-      // Same signs. b shifted right by d, the bits shifted out in r6.
-      "cmp    r5, #32\n"
-      "bhs    31f\n" SINS_DADD_ALIGN_NEAR
-      // A carry into bit 21 goes back by one bit, the bit out ORed into the guard.
-      "20:\n"
-      "adds   r0, r0, r2\n"
-      "adc    r1, r1, r3\n"
-      "tst    r1, #0x200000\n"
-      "beq    60f\n"
-      "and    r7, r6, #1\n"
-      "lsrs   r1, r1, #1\n"
-      "rrxs   r0, r0\n"
-      "rrx    r6, r6\n"
-      "orr    r6, r6, r7\n"
-      "add    r4, r4, #1\n"
-      // Round; only a sum can overflow.
-      "60:\n" SINS_DADD_ROUND
-      "cmn    r1, #0x100000\n"  // negative iff the exponent field reached 0x7FF
-      "bmi    85f\n"
-      "orr    r1, r1, lr\n"
-      "pop    {r4, r5, r6, r7, r8, pc}\n"
-      "85:\n"  // overflow: infinity with the sign
-      "movs   r0, #0\n"
-      "movs   r1, #0\n"
-      "movt   r1, #0x7FF0\n"
-      "orr    r1, r1, lr\n"
-      "99:\n"
-      "pop    {r4, r5, r6, r7, r8, pc}\n"
-      // Same signs, 32 <= d < 55: b >> d, the bits out in r6, the rest ORed into its bit 0.
-      "31:\n" SINS_DADD_ALIGN_FAR
-      "b      20b\n"
-      // Opposite signs.
-      "50:\n"
-      "cmp    r5, #2\n"
-      "blo    70f\n"  // d <= 1: a cancellation
-      "cmp    r5, #32\n"
-      "bhs    51f\n" SINS_DADD_ALIGN_NEAR
-      // d >= 2: (a, 0) - (b, guard), then at most one bit to the left.
-      "52:\n"
-      "rsbs   r6, r6, #0\n"
-      "sbcs   r0, r0, r2\n"
-      "sbc    r1, r1, r3\n"
-      "tst    r1, #0x100000\n"
-      "bne    65f\n"
-      "adds   r6, r6, r6\n"
-      "adcs   r0, r0, r0\n"
-      "adc    r1, r1, r1\n"
-      "sub    r4, r4, #1\n"
-      // Round; a difference cannot overflow.
-      "65:\n" SINS_DADD_ROUND
-      "orr    r1, r1, lr\n"
-      "pop    {r4, r5, r6, r7, r8, pc}\n"
-      "51:\n"  // opposite signs, 32 <= d < 55: as for same signs
-      SINS_DADD_ALIGN_FAR
-      "b      52b\n"
-      // Opposite signs, d <= 1: the difference is exact. For d = 1 one shift left folds the guard
-      // (at most its bit 31) into the significand; then the leading one goes back to bit 20 of
-      // the high word, at most down to e = 1, where the result is subnormal (exponent field 0).
-      "70:\n"
-      "cbnz   r5, 71f\n"
-      "subs   r0, r0, r2\n"  // d = 0: no guard, and always a loss of at least one bit
-      "sbc    r1, r1, r3\n"
-      "movs   r6, #0\n"
-      "b      74f\n"
-      "71:\n"  // d = 1 (so e >= 2)
-      "lsls   r6, r2, #31\n"
-      "lsrs   r3, r3, #1\n"
-      "rrx    r2, r2\n"
-      "rsbs   r6, r6, #0\n"
-      "sbcs   r0, r0, r2\n"
-      "sbc    r1, r1, r3\n"
-      "tst    r1, #0x100000\n"
-      "bne    65b\n"
-      "adds   r6, r6, r6\n"
-      "adcs   r0, r0, r0\n"
-      "adc    r1, r1, r1\n"
-      "sub    r4, r4, #1\n"
-      "tst    r1, #0x100000\n"
-      "bne    65b\n"
-      "74:\n"
-      "orrs   r7, r0, r1\n"
-      "beq    80f\n"
-      "clz    r7, r1\n"
-      "cmp    r1, #0\n"
-      "bne    72f\n"
-      "clz    r7, r0\n"
-      "add    r7, r7, #32\n"
-      "72:\n"
-      "sub    r7, r7, #11\n"
-      "cmp    r7, r4\n"
-      "it     ge\n"
-      "subge  r7, r4, #1\n"
-      "sub    r4, r4, r7\n"
-      "cmp    r7, #32\n"
-      "bhs    73f\n"
-      "rsb    r8, r7, #32\n"
-      "lsl    r1, r1, r7\n"
-      "lsr    r8, r0, r8\n"  // shift 0: a register shift by 32 gives 0
-      "orr    r1, r1, r8\n"
-      "lsl    r0, r0, r7\n"
-      "b      65b\n"
-      "73:\n"
-      "sub    r7, r7, #32\n"
-      "lsl    r1, r0, r7\n"
-      "movs   r0, #0\n"
-      "b      65b\n"
-      "80:\n"  // exact cancellation: +0
-      "movs   r0, #0\n"
-      "movs   r1, #0\n"
-      "pop    {r4, r5, r6, r7, r8, pc}\n"
-      // Not both normal: x + (+-0) = x and (+-0) + x = x for a normal x; the rest in C++.
-      "90:\n"
-      "cmp    r6, r12\n"
-      "bhi    91f\n"
-      "orrs   r6, r2, r3, lsl #1\n"
-      "bne    92f\n"
-      "pop    {r4, r5, r6, r7, r8, pc}\n"
-      "91:\n"
-      "cmp    r7, r12\n"
-      "bhi    92f\n"
-      "orrs   r6, r0, r1, lsl #1\n"
-      "bne    92f\n"
-      "mov    r0, r2\n"
-      "mov    r1, r3\n"
-      "pop    {r4, r5, r6, r7, r8, pc}\n"
-      "92:\n"
-      "pop    {r4, r5, r6, r7, r8, lr}\n"
-      "b      sins_binary64_add_general\n");
-}
+  asm volatile(R"(
+    @ sh:sl (the smaller significand) shifted right by d (r5) < 32, the bits shifted out in the
+    @ guard word r6 (a register shift by 32 gives 0, so d = 0 leaves r6 = 0).
+    .macro sins_dadd_align_near sh, sl
+      rsb    r7, r5, #32
+      lsl    r6, \sl, r7
+      lsr    \sl, \sl, r5
+      lsl    r7, \sh, r7
+      orr    \sl, \sl, r7
+      lsr    \sh, \sh, r5
+    .endm
+    @ The same for 32 <= d < 55: the bits out in r6, the rest below it ORed into its bit 0.
+    .macro sins_dadd_align_far sh, sl
+      sub    r7, r5, #32
+      rsb    r8, r7, #32
+      lsl    r6, \sh, r8
+      lsr    \sh, \sh, r7
+      lsl    r8, \sl, r8
+      lsr    \sl, \sl, r7
+      orr    r6, r6, \sl
+      mov    \sl, \sh
+      movs   \sh, #0
+      cmp    r8, #0
+      it     ne
+      orrne  r6, r6, #1
+    .endm
+    @ Round to nearest even by the guard word r6 (C: its bit 31, the round bit; Z: exactly 2^31,
+    @ a tie, which rounds up iff the significand is odd) and put the exponent e - 1 (r4) into the
+    @ high word, where the implicit bit adds 1 and a rounding carry out of the significand one
+    @ more.
+    .macro sins_dadd_round
+      cmp    r6, #0x80000000
+      it     eq
+      lsrseq r7, r0, #1
+      adcs   r0, r0, #0
+      adc    r1, r1, r4, lsl #20
+    .endm
+    @ Everything after the operands are ordered, the larger in bh:bl and the smaller in sh:sl;
+    @ the sum or difference is formed in r1:r0 either way. n prefixes the local labels of the
+    @ copy. The smaller operand below a quarter ulp of the larger (d >= 55): the sum is the
+    @ larger, which the caller's code after the copy returns. An exact cancellation (d <= 1)
+    @ continues at the shared normalisation, label 74.
+    .macro sins_dadd_paths bh, bl, sh, sl, n
+      cmp    r5, #55
+      bhs    \n\()99f
+      and    lr, \bh, #0x80000000
+      eors   r12, r1, r3          @ N: opposite signs (bfc and orr leave the flags)
+      bfc    r1, #20, #12
+      orr    r1, r1, #0x100000
+      bfc    r3, #20, #12
+      orr    r3, r3, #0x100000
+      bmi    \n\()50f
+      @ Same signs: the smaller shifted right by d.
+      cmp    r5, #32
+      bhs    \n\()31f
+      sins_dadd_align_near \sh, \sl
+      @ A carry into bit 21 goes back by one bit, the bit out ORed into the guard.
+    \n\()20:
+      adds   r0, \bl, \sl
+      adc    r1, \bh, \sh
+      tst    r1, #0x200000
+      beq    \n\()60f
+      and    r7, r6, #1
+      lsrs   r1, r1, #1
+      rrxs   r0, r0
+      rrx    r6, r6
+      orr    r6, r6, r7
+      add    r4, r4, #1
+      @ Round. No sum overflows: both exponent fields are at most 2041.
+    \n\()60:
+      sins_dadd_round
+      orr    r1, r1, lr
+      pop    {r4, r5, r6, r7, r8, pc}
+    \n\()31:                      @ same signs, 32 <= d < 55
+      sins_dadd_align_far \sh, \sl
+      b      \n\()20b
+      @ Opposite signs.
+    \n\()50:
+      cmp    r5, #2
+      blo    \n\()70f             @ d <= 1: a cancellation
+      cmp    r5, #32
+      bhs    \n\()51f
+      sins_dadd_align_near \sh, \sl
+      @ d >= 2: (larger, 0) - (smaller, guard), then at most one bit to the left.
+    \n\()52:
+      rsbs   r6, r6, #0
+      sbcs   r0, \bl, \sl
+      sbc    r1, \bh, \sh
+      tst    r1, #0x100000
+      bne    \n\()65f
+      adds   r6, r6, r6
+      adcs   r0, r0, r0
+      adc    r1, r1, r1
+      sub    r4, r4, #1
+      @ Round; a difference cannot overflow.
+    \n\()65:
+      sins_dadd_round
+      orr    r1, r1, lr
+      pop    {r4, r5, r6, r7, r8, pc}
+    \n\()51:                      @ opposite signs, 32 <= d < 55: as for same signs
+      sins_dadd_align_far \sh, \sl
+      b      \n\()52b
+      @ Opposite signs, d <= 1: the difference is exact. For d = 1 one shift left folds the
+      @ guard (at most its bit 31) into the significand.
+    \n\()70:
+      cbnz   r5, \n\()71f
+      @ d = 0: no guard, and always a loss of at least one bit. The operands were ordered by
+      @ their exponents only, so the difference may be negative: then it is negated, and the
+      @ result takes the other operand's sign.
+      movs   r6, #0
+      subs   r0, \bl, \sl
+      sbcs   r1, \bh, \sh
+      bpl    74f
+      rsbs   r0, r0, #0
+      sbc    r1, r1, r1, lsl #1
+      eor    lr, lr, #0x80000000
+      b      74f
+    \n\()71:                      @ d = 1 (so e >= 2)
+      lsls   r6, \sl, #31
+      lsrs   \sh, \sh, #1
+      rrx    \sl, \sl
+      rsbs   r6, r6, #0
+      sbcs   r0, \bl, \sl
+      sbc    r1, \bh, \sh
+      tst    r1, #0x100000
+      bne    \n\()65b
+      adds   r6, r6, r6
+      adcs   r0, r0, r0
+      adc    r1, r1, r1
+      sub    r4, r4, #1
+      tst    r1, #0x100000
+      bne    \n\()65b
+      b      74f
+    \n\()99:
+    .endm
 
-#undef SINS_DADD_ALIGN_NEAR
-#undef SINS_DADD_ALIGN_FAR
-#undef SINS_DADD_ROUND
+      push   {r4, r5, r6, r7, r8, lr}
+      @ Both exponent fields in 1..2041 (a bound the compare takes as an immediate; the largest
+      @ binades go the general way), else the zero shortcuts or the general routine.
+      ubfx   r4, r1, #20, #11
+      ubfx   r5, r3, #20, #11
+      sub    r4, r4, #1
+      sub    r5, r5, #1
+      cmp    r4, #2040
+      it     ls
+      cmpls  r5, #2040
+      bhi    90f
+      @ ea >= eb, else the copy for ea < eb. From here on r4 holds e - 1.
+      subs   r5, r4, r5           @ d = ea - eb, e = ea
+      blo    2f
+      sins_dadd_paths r1, r0, r3, r2, 1
+      pop    {r4, r5, r6, r7, r8, pc}   @ d >= 55: a
+    2:
+      rsb    r5, r5, #0           @ d = eb - ea
+      add    r4, r4, r5           @ e = eb
+      sins_dadd_paths r3, r2, r1, r0, 2
+      mov    r0, r2               @ d >= 55: b
+      mov    r1, r3
+      pop    {r4, r5, r6, r7, r8, pc}
+      @ The exact difference of a cancellation in r1:r0: the leading one goes back to bit 20 of
+      @ the high word, at most down to e = 1, where the result is subnormal (exponent field 0).
+    74:
+      orrs   r7, r0, r1
+      beq    80f
+      clz    r7, r1
+      cmp    r1, #0
+      bne    72f
+      clz    r7, r0
+      add    r7, r7, #32
+    72:
+      sub    r7, r7, #11
+      cmp    r7, r4
+      it     gt
+      movgt  r7, r4
+      sub    r4, r4, r7
+      cmp    r7, #32
+      bhs    73f
+      rsb    r8, r7, #32
+      lsl    r1, r1, r7
+      lsr    r8, r0, r8           @ shift 0: a register shift by 32 gives 0
+      orr    r1, r1, r8
+      lsl    r0, r0, r7
+      b      76f
+    73:
+      sub    r7, r7, #32
+      lsl    r1, r0, r7
+      movs   r0, #0
+    76:
+      sins_dadd_round
+      orr    r1, r1, lr
+      pop    {r4, r5, r6, r7, r8, pc}
+    80:                           @ exact cancellation: +0
+      movs   r0, #0
+      movs   r1, #0
+      pop    {r4, r5, r6, r7, r8, pc}
+      @ Not both normal: x + (+-0) = x and (+-0) + x = x for a normal x, and a sum of two zeros
+      @ is -0 only when both are -0 (round to nearest); the rest in C++.
+    90:
+      cmp    r4, #2040
+      bhi    91f
+      orrs   r6, r2, r3, lsl #1
+      bne    92f
+      pop    {r4, r5, r6, r7, r8, pc}
+    91:
+      orrs   r6, r0, r1, lsl #1
+      bne    92f                  @ a is not a zero
+      cmp    r5, #2040
+      bls    93f                  @ a zero plus a normal b: b
+      orrs   r6, r2, r3, lsl #1
+      bne    92f
+      and    r1, r1, r3           @ two zeros (r0 is 0): negative only when both are
+      and    r1, r1, #0x80000000
+      pop    {r4, r5, r6, r7, r8, pc}
+    93:
+      mov    r0, r2
+      mov    r1, r3
+      pop    {r4, r5, r6, r7, r8, pc}
+    92:
+      pop    {r4, r5, r6, r7, r8, lr}
+      b      sins_binary64_add_general
+    .purgem sins_dadd_paths
+    .purgem sins_dadd_round
+    .purgem sins_dadd_align_far
+    .purgem sins_dadd_align_near
+  )");
+}
 
 // a - b = a + (-b), and the reverse subtraction b - a = b + (-a): a sign flip (and for the
 // reverse one an exchange of the operands), then the addition.
@@ -295,7 +317,7 @@ extern "C" {
 // __aeabi_dmul (correctly rounded, to nearest even), which the linker renames __real___aeabi_dmul
 // (--wrap=__aeabi_dmul, platform/CMakeLists.txt): every call the compiler emits comes here. The
 // assembly takes two normal operands whose product is normal and cannot overflow (the sum s of
-// the biased exponents in 1024..3067), and a zero times a finite operand; everything else goes
+// the biased exponents in 1024..3064), and a zero times a finite operand; everything else goes
 // to the library. The significands with their implicit bits, ma and mb in [2^52, 2^53), are
 // multiplied as ma 2^11 (a 64-bit word pair) by mb with UMULL and UMAAL (as in
 // sins::detail::signed_wide_mul), giving P in [2^115, 2^117) in r12:r0:r6:r5. Below 2^116 it is
@@ -306,24 +328,28 @@ extern "C" {
                                                                         double /*b*/) noexcept {
   asm volatile(
       "push   {r4, r5, r6, lr}\n"
-      // Both exponent fields in 1..2046, else the zero shortcut or the library.
+      // Both exponent fields in 1..2041 (bounds the compares take as immediates; the largest
+      // binades go to the library), else the zero shortcut or the library.
       "ubfx   r4, r1, #20, #11\n"
       "ubfx   r5, r3, #20, #11\n"
       "sub    r6, r4, #1\n"
       "sub    lr, r5, #1\n"
-      "movw   r12, #2045\n"
-      "cmp    r6, r12\n"
+      "cmp    r6, #2040\n"
       "it     ls\n"
-      "cmpls  lr, r12\n"
+      "cmpls  lr, #2040\n"
       "bhi    8f\n"
-      // A normal product that cannot overflow, even after rounding: s in 1024..3067.
+      // A normal product that cannot overflow, even after rounding: s in 1024..3064 (3067 would
+      // do).
       "add    r4, r4, r5\n"
       "sub    r6, r4, #1024\n"
-      "movw   r12, #2043\n"
-      "cmp    r6, r12\n"
+      "cmp    r6, #2040\n"
       "bhi    9f\n"
-      "eor    lr, r1, r3\n"
-      "and    lr, lr, #0x80000000\n"  // the sign of the product
+      // Sign and exponent fields of both added: bit 11 is the sign of the product, bits 0-10
+      // its exponent e - 1 for P >= 2^116 (s - 1023 in 1..2041, no carry into bit 11), and the
+      // carry of two negative signs in bit 12 is shifted out below.
+      "lsr    r4, r1, #20\n"
+      "add    r4, r4, r3, lsr #20\n"
+      "subw   r4, r4, #1023\n"
       // ma 2^11 in r1:r0 (the shift drops a's exponent and sign), mb in r3:r2.
       "orr    r1, r1, #0x00100000\n"
       "lsl    r1, r1, #11\n"
@@ -335,7 +361,6 @@ extern "C" {
       "umull  r0, r12, r0, r3\n"
       "umaal  r6, r0, r1, r2\n"
       "umaal  r0, r12, r1, r3\n"  // P = r12:r0:r6:r5
-      "subw   r4, r4, #1023\n"    // e - 1 for P >= 2^116
       "tst    r12, #0x00100000\n"
       "bne    1f\n"
       "adds   r6, r6, r6\n"
@@ -346,9 +371,8 @@ extern "C" {
       // The lowest word into the sticky bits: its low 11 bits are zero (ma 2^11), so it is not
       // zero iff it is not zero shifted right by 11, which leaves r6's round bit alone.
       "orr    r6, r6, r5, lsr #11\n"
-      "add    r1, lr, r4, lsl #20\n"
-      "add    r1, r1, r12\n"  // the implicit bit adds 1 to e - 1
-      "lsls   r6, r6, #1\n"   // C: the round bit; Z: no sticky bit
+      "add    r1, r12, r4, lsl #20\n"  // the implicit bit adds 1 to e - 1
+      "lsls   r6, r6, #1\n"            // C: the round bit; Z: no sticky bit
       "bcc    3f\n"
       "bne    2f\n"
       "tst    r0, #1\n"  // a tie: to even
