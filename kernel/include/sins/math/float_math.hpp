@@ -238,11 +238,73 @@ template <class T>
 // ---------------------------------------------------------------------------------------------
 // Square root.
 
+// An integer square root and its remainder: root = floor(sqrt(N)), remainder = N − root².
+template <class U>
+struct IntegerRoot {
+  U root;
+  U remainder;
+};
+
+// floor(sqrt(a)) for a < 2^28 by the digit recurrence on 32-bit words (see sqrt_soft_impl):
+// 14 pairs of bits, a remainder of at most 2^15.
+[[nodiscard]] constexpr IntegerRoot<std::uint32_t> integer_sqrt_28(std::uint32_t a) {
+  std::uint32_t root = 0;
+  std::uint32_t remainder = 0;
+  for (int i = 13; i >= 0; --i) {
+    remainder = (remainder << 2U) | ((a >> static_cast<unsigned>(2 * i)) & 3U);
+    const std::uint32_t trial = (root << 2U) | 1U;
+    root <<= 1U;
+    if (trial <= remainder) {
+      remainder -= trial;
+      root |= 1U;
+    }
+  }
+  return {root, remainder};
+}
+
+// floor(sqrt(m·2^54)) and its remainder for m ∈ [2^52, 2^54), the binary64 case of the recurrence
+// in sqrt_soft_impl, by two steps of the Karatsuba square root (Zimmermann 1999, "Karatsuba Square
+// Root", INRIA RR-3805): for N = A·β² + a1·β + a0 with A ≥ β²/4 and 0 ≤ a1, a0 < β, and
+// s' = floor(sqrt(A)), r' = A − s'²,
+//   (q, u) = quotient and remainder of (r'·β + a1) by 2s',
+//   s = s'·β + q,  r = u·β + a0 − q²,  and if r < 0: s ← s − 1, r ← r + 2s + 1 (once),
+// gives s = floor(sqrt(N)) and r = N − s². First β = 2^13 with A = m >> 26 ∈ [2^26, 2^28), whose
+// root integer_sqrt_28 takes: floor(sqrt(m)) in [2^26, 2^27). Then β = 2^27 with A = m and
+// a1 = a0 = 0: the 54-bit root. The quotients are a 32-bit and a 64-by-32-bit division.
+[[nodiscard]] constexpr IntegerRoot<std::uint64_t> integer_sqrt_binary64(std::uint64_t m) {
+  const auto top = integer_sqrt_28(static_cast<std::uint32_t>(m >> 26U));
+  const auto low = static_cast<std::uint32_t>(m & 0x3FFFFFFU);
+  const std::uint32_t dividend = (top.remainder << 13U) | (low >> 13U);
+  const std::uint32_t divisor = top.root << 1U;
+  const std::uint32_t q1 = dividend / divisor;
+  const std::uint32_t u1 = dividend % divisor;
+  std::uint64_t s1 = (static_cast<std::uint64_t>(top.root) << 13U) + q1;
+  std::int64_t r1 =
+      static_cast<std::int64_t>((static_cast<std::uint64_t>(u1) << 13U) | (low & 0x1FFFU)) -
+      static_cast<std::int64_t>(static_cast<std::uint64_t>(q1) * q1);
+  if (r1 < 0) {
+    s1 -= 1U;
+    r1 += static_cast<std::int64_t>(2U * s1 + 1U);
+  }
+  const std::uint64_t dividend2 = static_cast<std::uint64_t>(r1) << 27U;
+  const auto divisor2 = static_cast<std::uint32_t>(s1 << 1U);
+  const std::uint64_t q0 = dividend2 / divisor2;
+  const std::uint64_t u0 = dividend2 % divisor2;
+  std::uint64_t s0 = (s1 << 27U) + q0;
+  std::int64_t r0 = static_cast<std::int64_t>(u0 << 27U) - static_cast<std::int64_t>(q0 * q0);
+  if (r0 < 0) {
+    s0 -= 1U;
+    r0 += static_cast<std::int64_t>(2U * s0 + 1U);
+  }
+  return {s0, static_cast<std::uint64_t>(r0)};
+}
+
 // Correctly rounded sqrt in integer arithmetic only (round to nearest, ties to even).
 // x = (m/2^M)·2^e with m ∈ [2^M, 2^(M+2)) after making e even; sqrt(x) = sqrt(m/2^M)·2^(e/2).
 // q = floor(sqrt(m·2^(M+2))) ∈ [2^(M+1), 2^(M+2)) is found by the digit recurrence
 //   q_{i+1} = 2q_i + b,  b = 1 iff 4q_i + 1 ≤ 4R_i + d,  R_{i+1} = 4R_i + d − b(4q_i + 1),
-// where d is the next pair of bits of m·2^(M+2) and R_i = N_i − q_i² ≤ 2q_i is the remainder.
+// where d is the next pair of bits of m·2^(M+2) and R_i = N_i − q_i² ≤ 2q_i is the remainder;
+// binary64 takes the same q and R from integer_sqrt_binary64 (two divisions instead of 54 steps).
 // The last bit of q is the rounding bit and R ≠ 0 the sticky bit (an exact tie cannot occur).
 // ±0 → ±0, +inf → +inf, x < 0 or NaN → canonical quiet NaN. Subnormal inputs are normalised first.
 template <class T>
@@ -277,21 +339,27 @@ template <class T>
   const int half_e = e / 2;  // exact: e is even
   Bits q = 0;
   Bits rem = 0;
-  for (int i = kM + 1; i >= 0; --i) {
-    // Bits 2i+1 and 2i of m·2^(M+2) are bits p+1 and p of m, p = 2i − M − 2.
-    const int p = 2 * i - kM - 2;
-    Bits d = 0;
-    if (p >= 0) {
-      d = (m >> p) & 3u;
-    } else if (p == -1) {
-      d = (m << 1) & 3u;
-    }
-    rem = (rem << 2) | d;
-    const Bits trial = (q << 2) | 1u;
-    q <<= 1;
-    if (trial <= rem) {
-      rem -= trial;
-      q |= 1u;
+  if constexpr (kM == 52) {
+    const IntegerRoot<std::uint64_t> root = integer_sqrt_binary64(m);
+    q = root.root;
+    rem = root.remainder;
+  } else {
+    for (int i = kM + 1; i >= 0; --i) {
+      // Bits 2i+1 and 2i of m·2^(M+2) are bits p+1 and p of m, p = 2i − M − 2.
+      const int p = 2 * i - kM - 2;
+      Bits d = 0;
+      if (p >= 0) {
+        d = (m >> p) & 3u;
+      } else if (p == -1) {
+        d = (m << 1) & 3u;
+      }
+      rem = (rem << 2) | d;
+      const Bits trial = (q << 2) | 1u;
+      q <<= 1;
+      if (trial <= rem) {
+        rem -= trial;
+        q |= 1u;
+      }
     }
   }
   const bool round_bit = (q & 1u) != 0u;
