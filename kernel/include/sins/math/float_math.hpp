@@ -375,11 +375,15 @@ template <class T>
 
 // ---------------------------------------------------------------------------------------------
 // abs: clear the sign bit. abs(−0) = +0, abs(±inf) = +inf, NaN stays NaN (payload kept). Exact.
+// The compiler's built-in is that bit operation (IEEE 754 abs: no rounding, no exception, no
+// library call), usable in constant expressions; it lets the compiler keep the value in a
+// floating-point register (VABS on the Cortex-M4F, a mask on x86-64) instead of moving it to an
+// integer register and back.
 [[nodiscard]] constexpr float abs(float x) {
-  return detail::from_bits<float>(detail::to_bits(x) & ~detail::kSignMask<float>);
+  return __builtin_fabsf(x);
 }
 [[nodiscard]] constexpr double abs(double x) {
-  return detail::from_bits<double>(detail::to_bits(x) & ~detail::kSignMask<double>);
+  return __builtin_fabs(x);
 }
 
 namespace detail {
