@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstddef>
+#include <type_traits>
 
 #include "sins/math/vec3.hpp"
 #include "sins/scalar/traits.hpp"
@@ -39,9 +40,21 @@ struct Mat3 {
 
 namespace detail {
 
-// The matrix whose element (i, j) is f(i, j), elements produced row by row.
+// The matrix whose element (i, j) is f(i, j), elements produced row by row. For floating-point
+// elements always inlined, so that a matrix function (a product, say) holds the arithmetic of its
+// nine elements itself instead of handing f to a separately compiled copy of this one: faster on
+// x86-64 (bench/sins_bench, step) and fewer instructions on the Cortex-M4F. For fixed-point
+// elements, whose arithmetic is long, inlining only adds code, and it is left to the compiler.
 template <Scalar T, class F>
-[[nodiscard]] constexpr Mat3<T> generate_mat3(F f) {
+requires std::is_floating_point_v<T>
+[[nodiscard, gnu::always_inline]] constexpr Mat3<T> generate_mat3(F f) {
+  return {{{f(0U, 0U), f(0U, 1U), f(0U, 2U)},
+           {f(1U, 0U), f(1U, 1U), f(1U, 2U)},
+           {f(2U, 0U), f(2U, 1U), f(2U, 2U)}}};
+}
+
+template <Scalar T, class F>
+requires(!std::is_floating_point_v<T>) [[nodiscard]] constexpr Mat3<T> generate_mat3(F f) {
   return {{{f(0U, 0U), f(0U, 1U), f(0U, 2U)},
            {f(1U, 0U), f(1U, 1U), f(1U, 2U)},
            {f(2U, 0U), f(2U, 1U), f(2U, 2U)}}};
