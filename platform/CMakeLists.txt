@@ -12,11 +12,12 @@ if(SINS_BARE_METAL)
   add_library(sins::platform_mps2 ALIAS sins_platform_mps2)
   target_link_libraries(sins_platform_mps2 PUBLIC sins_platform PRIVATE sins_warnings)
   # -nostartfiles: startup.cpp has the reset handler and runs the constructors itself.
-  # --wrap=__aeabi_dmul: the binary64 multiplications go to aeabi_binary64.cpp's fast path, which
-  # hands the rest to the run-time library's routine (then named __real___aeabi_dmul).
+  # --wrap=__aeabi_dmul, --wrap=__aeabi_ddiv: the binary64 multiplications and divisions go to
+  # aeabi_binary64.cpp's fast paths, which hand the rest to the run-time library's routines (then
+  # named __real___aeabi_dmul and __real___aeabi_ddiv).
   target_link_options(sins_platform_mps2 INTERFACE
     -T${CMAKE_CURRENT_SOURCE_DIR}/cortex-m/mps2_an386.ld --specs=nano.specs -nostartfiles
-    -Wl,--wrap=__aeabi_dmul)
+    -Wl,--wrap=__aeabi_dmul -Wl,--wrap=__aeabi_ddiv)
 endif()
 
 # The posix backend (host): CLOCK_MONOTONIC clocks, clock_nanosleep ticks, termios serial ports

@@ -10,9 +10,10 @@
 // function, which the host tests against its FPU. The firmware test
 // sins_soft_binary64_check compares the two on the target for every operand class.
 //
-// The multiplication keeps the library's (correctly rounded) routine and puts a shorter path for
-// the common operands in front of it (__wrap___aeabi_dmul below); the firmware test
-// sins_binary64_mul_check compares the two on the target.
+// The multiplication and the division keep the library's (correctly rounded) routines and put a
+// shorter path for the common operands in front of them (__wrap___aeabi_dmul and
+// __wrap___aeabi_ddiv below); the firmware tests sins_binary64_mul_check and
+// sins_binary64_div_check compare each pair on the target.
 #include <bit>
 #include <cstdint>
 
@@ -401,6 +402,21 @@ extern "C" {
       "9:\n"
       "pop    {r4, r5, r6, lr}\n"
       "b.w    __real___aeabi_dmul\n");
+}
+
+// a / b, bit for bit the run-time library's __aeabi_ddiv (correctly rounded, to nearest even),
+// which the linker renames __real___aeabi_ddiv (--wrap=__aeabi_ddiv, platform/CMakeLists.txt):
+// two normal operands with a normal quotient take soft_binary64::divide_normal (a reciprocal by
+// multiplications, about a quarter of the library's instructions), every other pair the library.
+// The firmware test sins_binary64_div_check compares the two on the target.
+[[gnu::pcs("aapcs")]] double __real___aeabi_ddiv(double a, double b) noexcept;
+
+[[gnu::pcs("aapcs"), gnu::used]] double __wrap___aeabi_ddiv(double a, double b) noexcept {
+  std::uint64_t quotient = 0;
+  if (sb::divide_normal(bits_of(a), bits_of(b), quotient)) {
+    return to_double(quotient);
+  }
+  return __real___aeabi_ddiv(a, b);
 }
 
 // The GNU names of the same functions.

@@ -137,6 +137,79 @@ TEST(SoftBinary64, SpecialOperandsCancellationAndTheSubnormalRange) {
   EXPECT_EQ(sb::add(bits(inf), bits(-inf)), sb::kDefaultNan);
 }
 
+// The division path for normal operands against the hardware's quotient: where it answers, the
+// same bits; where it declines, the quotient is not normal (or an operand is not).
+void expect_quotient_matches(std::uint64_t a, std::uint64_t b, std::size_t& answered) {
+  std::uint64_t q = 0;
+  const double hw = std::bit_cast<double>(a) / std::bit_cast<double>(b);
+  if (sb::divide_normal(a, b, q)) {
+    ++answered;
+    ASSERT_EQ(q, bits(hw)) << std::hex << a << " / " << b;
+  } else {
+    const auto e = (bits(hw) >> 52U) & sb::kExponentMax;
+    const auto ea = (a >> 52U) & sb::kExponentMax;
+    const auto eb = (b >> 52U) & sb::kExponentMax;
+    const bool normal_operands =
+        ea != 0U && ea != sb::kExponentMax && eb != 0U && eb != sb::kExponentMax;
+    // Declined although both are normal: the exact quotient lies below the normal range (the
+    // rounded one is then subnormal, or the smallest normal number), or the rounded one is in the
+    // top binade or infinite (the path leaves biased exponent 2046 to the general routine).
+    ASSERT_TRUE(!normal_operands || e <= 1U || e >= 2046U) << std::hex << a << " / " << b;
+  }
+}
+
+TEST(SoftBinary64, QuotientsOfNormalOperandsMatchTheHardware) {
+  std::mt19937_64 rng(0x5eed0b69U);
+  std::size_t answered = 0;
+  // Random operands at every exponent field, across the limits of a normal quotient.
+  for (int i = 0; i < 4'000'000; ++i) {
+    expect_quotient_matches(with_exponent(rng, 1U + rng() % 2046U),
+                            with_exponent(rng, 1U + rng() % 2046U), answered);
+  }
+  // Quotients near 1 (significands equal or one apart, either side), exact quotients (a = b q for
+  // short q), and quotients on and beside rounding ties (a = b q rounded, q random).
+  for (int i = 0; i < 1'000'000; ++i) {
+    const std::uint64_t ea = 200U + rng() % 1600U;
+    const std::uint64_t b = with_exponent(rng, ea);
+    const auto step = static_cast<std::uint64_t>(static_cast<std::int64_t>(rng() % 5U) - 2);
+    expect_quotient_matches((b & ~(sb::kExponentMax << 52U)) | ((ea + rng() % 3U - 1U) << 52U), b,
+                            answered);
+    expect_quotient_matches(b + step, b, answered);
+    const double q_short = static_cast<double>(rng() % 4096U + 1U) / 64.0;
+    expect_quotient_matches(bits(std::bit_cast<double>(b) * q_short), b, answered);
+    const double q = std::bit_cast<double>(with_exponent(rng, 1023U));
+    const std::uint64_t product = bits(std::bit_cast<double>(b) * q);
+    expect_quotient_matches(product, b, answered);
+    expect_quotient_matches(product + 1U, b, answered);
+    expect_quotient_matches(product - 1U, b, answered);
+  }
+  // Significands at the ends of their binades.
+  const std::uint64_t fractions[] = {0U, 1U, 2U, sb::kFractionMask - 1U, sb::kFractionMask};
+  const std::uint64_t dividend_exponents[] = {1U, 2U, 1023U, 2045U, 2046U};
+  const std::uint64_t divisor_exponents[] = {1U, 2U, 1022U, 1023U, 1024U, 2046U};
+  for (const std::uint64_t fa : fractions) {
+    for (const std::uint64_t fb : fractions) {
+      for (const std::uint64_t ea : dividend_exponents) {
+        for (const std::uint64_t eb : divisor_exponents) {
+          expect_quotient_matches((ea << 52U) | fa, (eb << 52U) | fb, answered);
+          expect_quotient_matches((ea << 52U) | fa | sb::kSignBit, (eb << 52U) | fb, answered);
+        }
+      }
+    }
+  }
+  // The path takes nearly every pair of the loops above (all but those with a quotient outside
+  // the normal range).
+  EXPECT_GT(answered, std::size_t{7'500'000});
+  // Zeros, subnormals, infinities and NaN are declined.
+  std::uint64_t q = 0;
+  for (const double x :
+       {0.0, -0.0, std::numeric_limits<double>::denorm_min(),
+        std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    EXPECT_FALSE(sb::divide_normal(bits(x), bits(1.0), q));
+    EXPECT_FALSE(sb::divide_normal(bits(1.0), bits(x), q));
+  }
+}
+
 TEST(SoftBinary64, ConversionsMatchTheHardware) {
   std::mt19937_64 rng(0x5eed0b67U);
   for (int i = 0; i < 2'000'000; ++i) {

@@ -1,5 +1,6 @@
-// IEEE-754 binary64 addition and conversions to binary64 in integer arithmetic, rounded to nearest,
-// ties to even, as IEEE 754-2019 sect. 4.3.1 and 5.4 require.
+// IEEE-754 binary64 addition, a division path for normal operands, and conversions to binary64 in
+// integer arithmetic, rounded to nearest, ties to even, as IEEE 754-2019 sect. 4.3.1 and 5.4
+// require.
 //
 // Processors without a double-precision FPU (the Cortex-M4F has single precision only) take
 // `double` arithmetic from the compiler's run-time library. The one in GNU Arm Embedded 12.2
@@ -242,6 +243,91 @@ namespace detail {
 // a - b.
 [[nodiscard]] constexpr std::uint64_t subtract(std::uint64_t a, std::uint64_t b) {
   return add(a, b ^ kSignBit);
+}
+
+namespace detail {
+
+// The 128-bit product of two 64-bit words from four 32 x 32 -> 64-bit products (UMULL on Arm).
+struct WideProduct {
+  std::uint64_t hi;
+  std::uint64_t lo;
+};
+
+[[nodiscard]] constexpr WideProduct mul_wide(std::uint64_t a, std::uint64_t b) {
+  constexpr std::uint64_t kLow = 0xFFFFFFFFU;
+  const std::uint64_t p00 = (a & kLow) * (b & kLow);
+  const std::uint64_t p01 = (a & kLow) * (b >> 32U);
+  const std::uint64_t p10 = (a >> 32U) * (b & kLow);
+  const std::uint64_t p11 = (a >> 32U) * (b >> 32U);
+  const std::uint64_t middle = (p00 >> 32U) + (p01 & kLow) + (p10 & kLow);
+  return {p11 + (p01 >> 32U) + (p10 >> 32U) + (middle >> 32U), (middle << 32U) | (p00 & kLow)};
+}
+
+}  // namespace detail
+
+// a / b for two normal operands whose quotient is normal: writes the quotient, rounded to nearest
+// even, and returns true; returns false (and writes nothing) for every other pair, which the
+// caller's general routine takes (zeros, subnormals, infinities, NaN, quotients that overflow or
+// fall into the subnormal range, whose exponent this path does not reach: the biased exponent of
+// the quotient's leading bit must lie in 1..2045). Written for 32-bit processors, where a 64-bit
+// division is a library call: the quotient comes from a reciprocal by multiplications only.
+//
+// With the significands ma, mb in [2^52, 2^53), ma doubled when below mb, the quotient's 54-bit
+// truncation is Q = floor(ma 2^53 / mb) in [2^53, 2^54): 53 bits of significand and the round
+// bit, with the remainder ma 2^53 - Q mb as the sticky bit. For d = mb 2^11 in [2^63, 2^64) the
+// reciprocal R = 2^127 / d = 2^116 / mb is approximated from below: r0 from a 32-bit division of
+// 2^31 by the top 16 bits of d plus one, within 2^-14 relative; then two Newton steps
+//   r <- r + floor(r floor((2^127 - d r) / 2^64) / 2^63),
+// each of which stays at or below R and squares the relative error (plus at most 3 units of the
+// truncations): within 2^-55.9. Then floor(ma r / 2^63) is Q, Q - 1 or Q - 2, and the remainder,
+// exact in 64 bits, corrects it with two conditional steps. (An exact quotient is never a tie:
+// its last bit is 0.)
+[[nodiscard]] constexpr bool divide_normal(std::uint64_t a, std::uint64_t b,
+                                           std::uint64_t& quotient) {
+  constexpr std::uint64_t kImplicit = std::uint64_t{1} << 52U;
+  const std::uint64_t ea = detail::exponent_field(a);
+  const std::uint64_t eb = detail::exponent_field(b);
+  if (ea - 1U >= kExponentMax - 1U || eb - 1U >= kExponentMax - 1U) {
+    return false;  // not both normal
+  }
+  std::uint64_t ma = (a & kFractionMask) | kImplicit;
+  const std::uint64_t mb = (b & kFractionMask) | kImplicit;
+  // The biased exponent of the quotient's leading bit.
+  auto e = static_cast<std::int64_t>(ea) - static_cast<std::int64_t>(eb) + 1023;
+  if (ma < mb) {
+    ma <<= 1U;
+    e -= 1;
+  }
+  if (e < 1 || e > 2045) {
+    return false;
+  }
+  const std::uint64_t d = mb << 11U;
+  const auto d16 = static_cast<std::uint32_t>(d >> 48U);
+  std::uint64_t r = static_cast<std::uint64_t>(0x80000000U / (d16 + 1U)) << 48U;
+  for (int step = 0; step < 2; ++step) {
+    const detail::WideProduct dr = detail::mul_wide(d, r);  // at most 2^127
+    const std::uint64_t error_hi =
+        (std::uint64_t{1} << 63U) - dr.hi - (dr.lo != 0U ? 1U : 0U);  // (2^127 - d r) / 2^64
+    const detail::WideProduct correction = detail::mul_wide(r, error_hi);
+    r += (correction.hi << 1U) | (correction.lo >> 63U);
+  }
+  const detail::WideProduct qr = detail::mul_wide(ma, r);
+  std::uint64_t q = (qr.hi << 1U) | (qr.lo >> 63U);
+  // ma 2^53 - q mb is below 3 mb < 2^64, so the low words give it exactly.
+  std::uint64_t remainder = (ma << 53U) - q * mb;
+  for (int fix = 0; fix < 2; ++fix) {
+    const bool over = remainder >= mb;
+    remainder -= over ? mb : 0U;
+    q += over ? 1U : 0U;
+  }
+  std::uint64_t significand = q >> 1U;  // [2^52, 2^53)
+  const bool round_bit = (q & 1U) != 0U;
+  if (round_bit && (remainder != 0U || (significand & 1U) != 0U)) {
+    ++significand;  // a carry into bit 53 raises the exponent by one
+  }
+  // The implicit bit of the significand adds 1 to the exponent field e - 1.
+  quotient = ((a ^ b) & kSignBit) + ((static_cast<std::uint64_t>(e - 1) << 52U) + significand);
+  return true;
 }
 
 // Conversions to binary64: exact for binary32 and 32-bit integers, rounded to nearest even for
