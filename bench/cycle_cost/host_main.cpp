@@ -46,7 +46,7 @@ namespace {
 // callgrind in the test preset's build (gcc 12, -O2), rounded up by about 5 %, so that the cost
 // can only come down. Another compiler or optimization level gives other counts.
 constexpr sins::cost::Budget host_budgets[] = {
-    {"f32", sins::cost::m4_budgets[0].whole_cycle, 11300U},
+    {"f32", sins::cost::m4_budgets[0].whole_cycle, 11200U},
     {"f64", sins::cost::m4_budgets[1].whole_cycle, 11100U},
     {"q64", sins::cost::m4_budgets[2].whole_cycle, 44000U}};
 

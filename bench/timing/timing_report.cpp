@@ -893,29 +893,69 @@ void budget_section(std::string& o, const Inputs& in, const Axes& a) {
     }
   }
   o += "\n";
+  // Which presets meet their budget with every scheme.
+  const auto preset_met = [&](const std::string& p) {
+    for (const std::string& s : a.schemes) {
+      const WorstLine& w = *in.m4.find_worst(p, s);
+      if (w.whole > w.budget) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const auto listed = [&](const std::string& p) {
+    return std::find(a.presets.begin(), a.presets.end(), p) != a.presets.end();
+  };
+  const std::string f32_text =
+      "the two steps, the filter and the compensation twice, the byte-by-byte hunt for the frame "
+      "after a failed one, and the output stage, whose six atan2 (a quotient, a table of "
+      "atan(j/128) and a short series; `docs/math-accuracy.md`) and one sincos run in binary32.";
+  const std::string f64_text =
+      "the step and the output stage. Their binary64 arithmetic runs in software on the "
+      "single-precision FPU: the addition in Thumb-2 assembly "
+      "(`platform/cortex-m/aeabi_binary64.cpp`), the multiplication from a Thumb-2 path for "
+      "normal operands and zeros and the division from a reciprocal path for normal operands "
+      "(`sins::platform::soft_binary64::divide_normal`), each in front of the run-time library's "
+      "routine, the square root in integer arithmetic (two Karatsuba steps). The output stage "
+      "computes the frame's binary32 fields (velocity and angles) on the FPU in binary32 "
+      "(`sins::nav::frame_outputs`); the frame's latitude and longitude are binary64, so their "
+      "two atan2 and one square root stay in software.";
+  const std::string q64_text =
+      "the step and the compensation, which are products, sums of products and saturating "
+      "additions of 64-bit fixed-point numbers: on the Cortex-M4F the exact 128-bit products from "
+      "UMULL and UMAAL, summed, rounded once and saturated, and the additions with their overflow "
+      "from the V flag, in assembly (`kernel/include/sins/scalar/fixed.hpp`), a few hundred "
+      "operations per step.";
+  const std::pair<std::string, const std::string*> texts[] = {
+      {"f32", &f32_text}, {"f64", &f64_text}, {"q64", &q64_text}};
+  std::string missed;
+  std::string met;
+  for (const auto& [p, text] : texts) {
+    if (!listed(p)) {
+      continue;
+    }
+    if (preset_met(p)) {
+      met += fmt::format(
+          "- **{}** meets its budget with every scheme. Where its worst cases spend most: {}\n", p,
+          *text);
+    } else {
+      missed += fmt::format("- **{}**: {}\n", p, *text);
+    }
+  }
+  if (!met.empty()) {
+    o += "### Where the budgets are met\n\n" + met + "\n";
+  }
+  if (missed.empty()) {
+    return;
+  }
   o += "### Where the budgets are not met\n\n"
        "The worst cases are cycles that step twice (two frames, or a failed frame and the next "
        "one, or a backlog), which a 1 ms cycle must allow: the IMU's clock is not the cycle's, "
        "so some cycles receive two frames, and the backlog after lost frames is worked off at "
        "two steps per cycle (`docs/nav-cycle.md`). What each preset still spends, by the tables "
-       "above:\n\n"
-       "- **f32**: the two steps, the filter and the compensation twice, the byte-by-byte hunt "
-       "for the frame after a failed one, and the output stage, whose six atan2 (a quotient, a "
-       "table of atan(j/128) and a short series; `docs/math-accuracy.md`) and one sincos run in "
-       "binary32.\n"
-       "- **f64**: the step and the output stage. Their binary64 arithmetic runs in software on "
-       "the single-precision FPU: the addition in Thumb-2 assembly "
-       "(`platform/cortex-m/aeabi_binary64.cpp`), the multiplication from a Thumb-2 path for "
-       "normal operands and zeros in front of the run-time library's routine, the division from "
-       "the run-time library, the square root in integer arithmetic. The output stage computes the "
-       "frame's binary32 fields (velocity and angles) on the FPU in binary32 "
-       "(`sins::nav::frame_outputs`); the frame's latitude and longitude are binary64, so their "
-       "two atan2 and one square root stay in software.\n"
-       "- **q64**: the step and the compensation, which are products, sums of products and "
-       "saturating additions of 64-bit fixed-point numbers: on the Cortex-M4F the exact 128-bit "
-       "products from UMULL and UMAAL, summed, rounded once and saturated, and the additions "
-       "with their overflow from the V flag, in assembly (`kernel/include/sins/scalar/fixed.hpp`), "
-       "a few hundred operations per step.\n\n"
+       "above:\n\n";
+  o += missed;
+  o += "\n"
        "Meeting the budgets takes changes of design rather than of code generation: an output "
        "frame computed at a lower rate or spread over the cycles between frames, fewer products "
        "per step (shared terms, first-order "
