@@ -12,11 +12,13 @@
 #include <bit>
 #include <cstdint>
 
+#include "check_binary64.hpp"
 #include "check_random.hpp"
 #include "golden_case.hpp"
 #include "sins/platform/soft_binary64.hpp"
 
 namespace sb = sins::platform::soft_binary64;
+using sins::firmware::binary64_with_exponent;
 
 extern "C" {
 [[gnu::pcs("aapcs")]] double __aeabi_ddiv(double a, double b) noexcept;
@@ -30,11 +32,6 @@ namespace {
 struct Random : sins::firmware::CheckRandom {
   Random() : CheckRandom{0x9FB21C651E98DF25ULL} {}
 };
-
-std::uint64_t with_exponent(Random& rng, std::uint64_t e, std::uint64_t fraction) {
-  return (rng.next() & sb::kSignBit) | ((e & sb::kExponentMax) << 52U) |
-         (fraction & sb::kFractionMask);
-}
 
 std::uint64_t pairs = 0;
 
@@ -75,15 +72,18 @@ int main() {
   for (int i = 0; i < 100000; ++i) {
     const std::uint64_t ea = 1U + rng.next() % 2046U;
     const std::uint64_t eb = 1U + rng.next() % 2046U;
-    if (!check_both(with_exponent(rng, ea, rng.next()), with_exponent(rng, eb, rng.next()))) {
+    if (!check_both(binary64_with_exponent(rng, ea, rng.next()),
+                    binary64_with_exponent(rng, eb, rng.next()))) {
       return 1;
     }
     const std::uint64_t low_b = 1027U + rng.next() % 1019U;
     const std::uint64_t low_a = low_b - 1023U + rng.next() % 7U - 3U;  // quotient exponent -3..3
     const std::uint64_t high_b = 1U + rng.next() % 1000U;
     const std::uint64_t high_a = high_b + 1020U + rng.next() % 7U;  // 2043..2049
-    if (!check(with_exponent(rng, low_a, rng.next()), with_exponent(rng, low_b, rng.next())) ||
-        !check(with_exponent(rng, high_a, rng.next()), with_exponent(rng, high_b, rng.next()))) {
+    if (!check(binary64_with_exponent(rng, low_a, rng.next()),
+               binary64_with_exponent(rng, low_b, rng.next())) ||
+        !check(binary64_with_exponent(rng, high_a, rng.next()),
+               binary64_with_exponent(rng, high_b, rng.next()))) {
       return 1;
     }
   }
@@ -91,7 +91,7 @@ int main() {
   // apart on either side.
   for (int i = 0; i < 50000; ++i) {
     const std::uint64_t eb = 200U + rng.next() % 1600U;
-    const std::uint64_t b = with_exponent(rng, eb, rng.next()) & ~sb::kSignBit;
+    const std::uint64_t b = binary64_with_exponent(rng, eb, rng.next()) & ~sb::kSignBit;
     const std::uint64_t ea = eb + rng.next() % 5U - 2U;
     const std::uint64_t same = (ea << 52U) | (b & sb::kFractionMask);
     if (!check(same, b) || !check(same + 1U, b) || !check(same - 1U, b) ||
@@ -102,14 +102,14 @@ int main() {
   // Quotients on and beside rounding boundaries: a = b q rounded, for random q, and its two
   // neighbours; and exact quotients: short significands whose product is exact.
   for (int i = 0; i < 100000; ++i) {
-    const std::uint64_t b = with_exponent(rng, 900U + rng.next() % 200U, rng.next());
-    const std::uint64_t q = with_exponent(rng, 1000U + rng.next() % 48U, rng.next());
+    const std::uint64_t b = binary64_with_exponent(rng, 900U + rng.next() % 200U, rng.next());
+    const std::uint64_t q = binary64_with_exponent(rng, 1000U + rng.next() % 48U, rng.next());
     const auto product = std::bit_cast<std::uint64_t>(
         __aeabi_dmul(std::bit_cast<double>(b), std::bit_cast<double>(q)));
     const std::uint64_t fb = (rng.next() % (std::uint64_t{1} << 26U)) << 26U;
     const std::uint64_t fq = (rng.next() % (std::uint64_t{1} << 26U)) << 26U;
-    const std::uint64_t short_b = with_exponent(rng, 1000U + rng.next() % 48U, fb);
-    const std::uint64_t short_q = with_exponent(rng, 1000U + rng.next() % 48U, fq);
+    const std::uint64_t short_b = binary64_with_exponent(rng, 1000U + rng.next() % 48U, fb);
+    const std::uint64_t short_q = binary64_with_exponent(rng, 1000U + rng.next() % 48U, fq);
     const auto exact = std::bit_cast<std::uint64_t>(
         __aeabi_dmul(std::bit_cast<double>(short_b), std::bit_cast<double>(short_q)));
     if (!check(product, b) || !check(product + 1U, b) || !check(product - 1U, b) ||
@@ -132,25 +132,9 @@ int main() {
       }
     }
   }
-  // Special operands against each other and against random operands of every exponent field.
-  constexpr std::uint64_t kSpecial[] = {
-      0x0000000000000000ULL, 0x8000000000000000ULL, 0x3FF0000000000000ULL, 0xBFF0000000000000ULL,
-      0x7FF0000000000000ULL, 0xFFF0000000000000ULL, 0x7FF8000000000000ULL, 0x7FF0000000000001ULL,
-      0xFFF8000000000000ULL, 0x0000000000000001ULL, 0x8000000000000001ULL, 0x0010000000000000ULL,
-      0x8010000000000000ULL, 0x7FEFFFFFFFFFFFFFULL, 0xFFEFFFFFFFFFFFFFULL, 0x000FFFFFFFFFFFFFULL,
-      0x0010000000000001ULL, 0x3FE0000000000000ULL, 0x7FE0000000000000ULL, 0x4000000000000000ULL};
-  for (const std::uint64_t a : kSpecial) {
-    for (const std::uint64_t b : kSpecial) {
-      if (!check(a, b)) {
-        return 1;
-      }
-    }
-    for (int i = 0; i < 200; ++i) {
-      const std::uint64_t e = rng.next() % 2047U;
-      if (!check_both(a, with_exponent(rng, e, rng.next()))) {
-        return 1;
-      }
-    }
+  // Special operands against each other and against random operands (check_special_operands).
+  if (!sins::firmware::check_special_operands(rng, check, check_both)) {
+    return 1;
   }
   sins::golden::Line()
       .text("binary64_div: ")

@@ -10,11 +10,13 @@
 #include <bit>
 #include <cstdint>
 
+#include "check_binary64.hpp"
 #include "check_random.hpp"
 #include "golden_case.hpp"
 #include "sins/platform/soft_binary64.hpp"
 
 namespace sb = sins::platform::soft_binary64;
+using sins::firmware::binary64_with_exponent;
 
 extern "C" {
 [[gnu::pcs("aapcs")]] double __aeabi_dmul(double a, double b) noexcept;
@@ -27,11 +29,6 @@ namespace {
 struct Random : sins::firmware::CheckRandom {
   Random() : CheckRandom{0x2545F4914F6CDD1DULL} {}
 };
-
-std::uint64_t with_exponent(Random& rng, std::uint64_t e, std::uint64_t fraction) {
-  return (rng.next() & sb::kSignBit) | ((e & sb::kExponentMax) << 52U) |
-         (fraction & sb::kFractionMask);
-}
 
 std::uint64_t pairs = 0;
 
@@ -69,17 +66,18 @@ int main() {
   for (int i = 0; i < 100000; ++i) {
     const std::uint64_t ea = 1U + rng.next() % 2046U;
     const std::uint64_t eb = 1U + rng.next() % 2046U;
-    if (!check(with_exponent(rng, ea, rng.next()), with_exponent(rng, eb, rng.next()))) {
+    if (!check(binary64_with_exponent(rng, ea, rng.next()),
+               binary64_with_exponent(rng, eb, rng.next()))) {
       return 1;
     }
     const std::uint64_t low_a = 1U + rng.next() % 1022U;
     const std::uint64_t low_sum = 1020U + rng.next() % 9U;  // 1020..1028
     const std::uint64_t high_a = 1021U + rng.next() % 1025U;
     const std::uint64_t high_sum = 3063U + rng.next() % 9U;  // 3063..3071
-    if (!check(with_exponent(rng, low_a, rng.next()),
-               with_exponent(rng, low_sum - low_a, rng.next())) ||
-        !check(with_exponent(rng, high_a, rng.next()),
-               with_exponent(rng, high_sum - high_a, rng.next()))) {
+    if (!check(binary64_with_exponent(rng, low_a, rng.next()),
+               binary64_with_exponent(rng, low_sum - low_a, rng.next())) ||
+        !check(binary64_with_exponent(rng, high_a, rng.next()),
+               binary64_with_exponent(rng, high_sum - high_a, rng.next()))) {
       return 1;
     }
   }
@@ -90,7 +88,7 @@ int main() {
     const std::uint64_t fb = (rng.next() % (std::uint64_t{1} << 26U)) << 26U;
     const std::uint64_t ea = 1000U + rng.next() % 48U;
     const std::uint64_t eb = (i & 3) == 0 ? 1024U - ea + rng.next() % 3U : 1000U + rng.next() % 48U;
-    if (!check(with_exponent(rng, ea, fa), with_exponent(rng, eb, fb))) {
+    if (!check(binary64_with_exponent(rng, ea, fa), binary64_with_exponent(rng, eb, fb))) {
       return 1;
     }
   }
@@ -98,12 +96,12 @@ int main() {
   // carry into the exponent): x times y with y near 1/x, and fractions of all ones.
   for (int i = 0; i < 50000; ++i) {
     const std::uint64_t ea = 900U + rng.next() % 200U;
-    const std::uint64_t a = with_exponent(rng, ea, rng.next());
+    const std::uint64_t a = binary64_with_exponent(rng, ea, rng.next());
     const double reciprocal = 1.0 / std::bit_cast<double>(a);
     const std::uint64_t r = std::bit_cast<std::uint64_t>(reciprocal);
-    const std::uint64_t ones = with_exponent(rng, ea, sb::kFractionMask - rng.next() % 8U);
+    const std::uint64_t ones = binary64_with_exponent(rng, ea, sb::kFractionMask - rng.next() % 8U);
     if (!check(a, r) || !check(a, r + 1U) || !check(a, r - 1U) ||
-        !check(ones, with_exponent(rng, 1023U, rng.next() % 8U))) {
+        !check(ones, binary64_with_exponent(rng, 1023U, rng.next() % 8U))) {
       return 1;
     }
   }
@@ -114,33 +112,17 @@ int main() {
   for (unsigned k = 0; k <= 51U; ++k) {
     const std::uint64_t x = (std::uint64_t{1} << 51U) | (std::uint64_t{1} << k);
     for (const std::uint64_t e : {std::uint64_t{1023U}, 1U + rng.next() % 2046U}) {
-      const std::uint64_t a = with_exponent(rng, e, x);
+      const std::uint64_t a = binary64_with_exponent(rng, e, x);
       if (!check(a, 0x3FF0000000000001ULL) || !check(a, 0x3FFFFFFFFFFFFFFFULL) ||
-          !check(with_exponent(rng, e, std::uint64_t{1} << 51U), 0x3FF0000000000001ULL) ||
-          !check(with_exponent(rng, e, std::uint64_t{1} << k), 0x3FF0000000000001ULL)) {
+          !check(binary64_with_exponent(rng, e, std::uint64_t{1} << 51U), 0x3FF0000000000001ULL) ||
+          !check(binary64_with_exponent(rng, e, std::uint64_t{1} << k), 0x3FF0000000000001ULL)) {
         return 1;
       }
     }
   }
-  // Special operands against each other and against random normal operands.
-  constexpr std::uint64_t kSpecial[] = {
-      0x0000000000000000ULL, 0x8000000000000000ULL, 0x3FF0000000000000ULL, 0xBFF0000000000000ULL,
-      0x7FF0000000000000ULL, 0xFFF0000000000000ULL, 0x7FF8000000000000ULL, 0x7FF0000000000001ULL,
-      0xFFF8000000000000ULL, 0x0000000000000001ULL, 0x8000000000000001ULL, 0x0010000000000000ULL,
-      0x8010000000000000ULL, 0x7FEFFFFFFFFFFFFFULL, 0xFFEFFFFFFFFFFFFFULL, 0x000FFFFFFFFFFFFFULL,
-      0x0010000000000001ULL, 0x3FE0000000000000ULL, 0x7FE0000000000000ULL, 0x4000000000000000ULL};
-  for (const std::uint64_t a : kSpecial) {
-    for (const std::uint64_t b : kSpecial) {
-      if (!check(a, b)) {
-        return 1;
-      }
-    }
-    for (int i = 0; i < 200; ++i) {
-      const std::uint64_t e = rng.next() % 2047U;
-      if (!check(a, with_exponent(rng, e, rng.next()))) {
-        return 1;
-      }
-    }
+  // Special operands against each other and against random operands (check_special_operands).
+  if (!sins::firmware::check_special_operands(rng, check, check)) {
+    return 1;
   }
   sins::golden::Line()
       .text("binary64_mul: ")

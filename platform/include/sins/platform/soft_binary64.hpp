@@ -19,6 +19,8 @@
 #include <bit>
 #include <cstdint>
 
+#include "sins/scalar/wide_int.hpp"
+
 namespace sins::platform::soft_binary64 {
 
 inline constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63U;
@@ -245,26 +247,6 @@ namespace detail {
   return add(a, b ^ kSignBit);
 }
 
-namespace detail {
-
-// The 128-bit product of two 64-bit words from four 32 x 32 -> 64-bit products (UMULL on Arm).
-struct WideProduct {
-  std::uint64_t hi;
-  std::uint64_t lo;
-};
-
-[[nodiscard]] constexpr WideProduct mul_wide(std::uint64_t a, std::uint64_t b) {
-  constexpr std::uint64_t kLow = 0xFFFFFFFFU;
-  const std::uint64_t p00 = (a & kLow) * (b & kLow);
-  const std::uint64_t p01 = (a & kLow) * (b >> 32U);
-  const std::uint64_t p10 = (a >> 32U) * (b & kLow);
-  const std::uint64_t p11 = (a >> 32U) * (b >> 32U);
-  const std::uint64_t middle = (p00 >> 32U) + (p01 & kLow) + (p10 & kLow);
-  return {p11 + (p01 >> 32U) + (p10 >> 32U) + (middle >> 32U), (middle << 32U) | (p00 & kLow)};
-}
-
-}  // namespace detail
-
 // a / b for two normal operands whose quotient is normal: writes the quotient, rounded to nearest
 // even, and returns true; returns false (and writes nothing) for every other pair, which the
 // caller's general routine takes (zeros, subnormals, infinities, NaN, quotients that overflow or
@@ -305,13 +287,14 @@ struct WideProduct {
   const auto d16 = static_cast<std::uint32_t>(d >> 48U);
   std::uint64_t r = static_cast<std::uint64_t>(0x80000000U / (d16 + 1U)) << 48U;
   for (int step = 0; step < 2; ++step) {
-    const detail::WideProduct dr = detail::mul_wide(d, r);  // at most 2^127
+    const sins::detail::U128 dr =
+        sins::detail::wide_mul<sins::detail::U128>(d, r);  // at most 2^127
     const std::uint64_t error_hi =
         (std::uint64_t{1} << 63U) - dr.hi - (dr.lo != 0U ? 1U : 0U);  // (2^127 - d r) / 2^64
-    const detail::WideProduct correction = detail::mul_wide(r, error_hi);
+    const sins::detail::U128 correction = sins::detail::wide_mul<sins::detail::U128>(r, error_hi);
     r += (correction.hi << 1U) | (correction.lo >> 63U);
   }
-  const detail::WideProduct qr = detail::mul_wide(ma, r);
+  const sins::detail::U128 qr = sins::detail::wide_mul<sins::detail::U128>(ma, r);
   std::uint64_t q = (qr.hi << 1U) | (qr.lo >> 63U);
   // ma 2^53 - q mb is below 3 mb < 2^64, so the low words give it exactly.
   std::uint64_t remainder = (ma << 53U) - q * mb;
