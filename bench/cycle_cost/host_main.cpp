@@ -46,9 +46,9 @@ namespace {
 // callgrind in the test preset's build (gcc 12, -O2), rounded up by about 5 %, so that the cost
 // can only come down. Another compiler or optimization level gives other counts.
 constexpr sins::cost::Budget host_budgets[] = {
-    {"f32", sins::cost::m4_budgets[0].whole_cycle, 11200U},
-    {"f64", sins::cost::m4_budgets[1].whole_cycle, 11100U},
-    {"q64", sins::cost::m4_budgets[2].whole_cycle, 44000U}};
+    {"f32", sins::cost::m4_budgets[0].whole_cycle, 9300U},
+    {"f64", sins::cost::m4_budgets[1].whole_cycle, 9200U},
+    {"q64", sins::cost::m4_budgets[2].whole_cycle, 42300U}};
 
 // The part files' name without the part number.
 char g_out_base[1024];

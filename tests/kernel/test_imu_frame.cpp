@@ -48,11 +48,51 @@ TEST(Crc16CcittFalse, TableAndBitwiseFormsAgree) {
     const std::size_t n = static_cast<std::size_t>(rng() % data.size());
     ASSERT_EQ(crc16_ccitt_false(data.data(), n), crc16_ccitt_false_bitwise(data.data(), n))
         << "n=" << n;
+    // From every alignment: the words are read with possibly unaligned loads.
+    const std::size_t offset = static_cast<std::size_t>(rng() % 4U);
+    const std::size_t m = n < offset ? 0U : n - offset;
+    ASSERT_EQ(crc16_ccitt_false(data.data() + offset, m),
+              crc16_ccitt_false_bitwise(data.data() + offset, m))
+        << "n=" << m << " offset=" << offset;
   }
   // Every table entry against the bitwise update from a zero register.
   for (unsigned b = 0; b < 256U; ++b) {
     EXPECT_EQ(sins::proto::crc16_ccitt_false_table.entry[b],
               sins::proto::crc16_ccitt_false_update_bitwise(0U, static_cast<std::uint8_t>(b)));
+  }
+}
+
+// Each swapped table against the bitwise form: entry b of table k is the register after b and k
+// zero bytes, byte-swapped; and one word step is four byte steps.
+TEST(Crc16CcittFalse, SlicingByFourTablesAndStepsMatchTheBitwiseForm) {
+  namespace p = sins::proto;
+  const p::Crc16SwappedTable* tables[4] = {
+      &p::crc16_ccitt_false_swapped0, &p::crc16_ccitt_false_swapped1,
+      &p::crc16_ccitt_false_swapped2, &p::crc16_ccitt_false_swapped3};
+  for (std::size_t k = 0; k < 4U; ++k) {
+    for (unsigned b = 0; b < 256U; ++b) {
+      std::uint16_t crc = p::crc16_ccitt_false_update_bitwise(0U, static_cast<std::uint8_t>(b));
+      for (std::size_t i = 0; i < k; ++i) {
+        crc = p::crc16_ccitt_false_update_bitwise(crc, 0U);
+      }
+      ASSERT_EQ(tables[k]->entry[b], static_cast<std::uint16_t>((crc >> 8U) | (crc << 8U)))
+          << "table " << k << " entry " << b;
+    }
+  }
+  std::mt19937_64 rng(20261215U);
+  for (int trial = 0; trial < 100000; ++trial) {
+    const auto crc = static_cast<std::uint16_t>(rng() & 0xFFFFU);
+    const auto word = static_cast<std::uint32_t>(rng());
+    std::uint16_t expected = crc;
+    for (unsigned k = 0; k < 4U; ++k) {
+      expected = p::crc16_ccitt_false_update_bitwise(
+          expected, static_cast<std::uint8_t>((word >> (8U * k)) & 0xFFU));
+    }
+    ASSERT_EQ(p::crc16_swap(p::crc16_ccitt_false_swapped_word(p::crc16_swap(crc), word)), expected)
+        << "crc " << crc << " word " << word;
+    const auto byte = static_cast<std::uint8_t>(word & 0xFFU);
+    ASSERT_EQ(p::crc16_swap(p::crc16_ccitt_false_swapped_byte(p::crc16_swap(crc), byte)),
+              p::crc16_ccitt_false_update_bitwise(crc, byte));
   }
 }
 

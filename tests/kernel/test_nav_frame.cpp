@@ -2,6 +2,7 @@
 // the integer conversions of fixed-point values into binary64 and binary32.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -70,6 +71,92 @@ TEST(NavFrame, FieldsSitWhereTheLayoutSaysAndComeBackBitForBit) {
     NavFrame untouched = example();
     EXPECT_FALSE(sins::proto::decode_nav_frame(damaged, untouched)) << bit;
   }
+}
+
+// The frame's bytes, put one by one from the layout with shifts and the bitwise CRC: the reference
+// the encoder's word-at-a-time form must match.
+std::array<std::uint8_t, sins::proto::nav_frame_size> reference_bytes(const NavFrame& f) {
+  std::array<std::uint8_t, sins::proto::nav_frame_size> b{};
+  const auto put = [&](std::size_t at, std::uint64_t v, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      b[at + k] = static_cast<std::uint8_t>((v >> (8U * k)) & 0xFFU);
+    }
+  };
+  put(0, 0x4EA5U, 2);
+  put(2, f.counter, 2);
+  put(4, f.status, 2);
+  put(6, f.imu_sequence, 1);
+  put(7, f.samples, 1);
+  put(8, std::bit_cast<std::uint64_t>(f.lat_rad), 8);
+  put(16, std::bit_cast<std::uint64_t>(f.lon_rad), 8);
+  put(24, std::bit_cast<std::uint64_t>(f.h_m), 8);
+  const float singles[7] = {f.v_east_mps, f.v_north_mps, f.v_up_mps,  f.heading_rad,
+                            f.pitch_rad,  f.roll_rad,    f.wander_rad};
+  for (std::size_t k = 0; k < 7U; ++k) {
+    put(32U + 4U * k, std::bit_cast<std::uint32_t>(singles[k]), 4);
+  }
+  put(62, sins::proto::crc16_ccitt_false_bitwise(b.data(), 62), 2);
+  return b;
+}
+
+TEST(NavFrame, EncoderMatchesTheByteByByteLayoutOnRandomFrames) {
+  std::mt19937_64 rng(20261215U);
+  for (int trial = 0; trial < 20000; ++trial) {
+    NavFrame f{};
+    f.counter = static_cast<std::uint16_t>(rng());
+    f.status = static_cast<std::uint16_t>(rng());
+    f.imu_sequence = static_cast<std::uint8_t>(rng());
+    f.samples = static_cast<std::uint8_t>(rng());
+    f.lat_rad = std::bit_cast<double>(static_cast<std::uint64_t>(rng()));
+    f.lon_rad = std::bit_cast<double>(static_cast<std::uint64_t>(rng()));
+    f.h_m = std::bit_cast<double>(static_cast<std::uint64_t>(rng()));
+    for (float* x : {&f.v_east_mps, &f.v_north_mps, &f.v_up_mps, &f.heading_rad, &f.pitch_rad,
+                     &f.roll_rad, &f.wander_rad}) {
+      *x = std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
+    }
+    std::uint8_t b[sins::proto::nav_frame_size];
+    sins::proto::encode_nav_frame(f, b);
+    const auto expected = reference_bytes(f);
+    for (std::size_t k = 0; k < sins::proto::nav_frame_size; ++k) {
+      ASSERT_EQ(b[k], expected[k]) << "trial " << trial << " byte " << k;
+    }
+  }
+}
+
+// The encoder in a constant expression (its byte-by-byte path) gives the same bytes.
+constexpr std::array<std::uint8_t, sins::proto::nav_frame_size> constant_frame_bytes() {
+  NavFrame f{};
+  f.counter = 0x1234U;
+  f.status = 0x0110U;
+  f.imu_sequence = 0xFEU;
+  f.samples = 2U;
+  f.lat_rad = 0.97302;
+  f.lon_rad = -2.5;
+  f.h_m = 3000.25;
+  f.v_east_mps = 200.5F;
+  f.wander_rad = 3.0F;
+  std::uint8_t b[sins::proto::nav_frame_size] = {};
+  sins::proto::encode_nav_frame(f, b);
+  std::array<std::uint8_t, sins::proto::nav_frame_size> out{};
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k] = b[k];
+  }
+  return out;
+}
+
+TEST(NavFrame, EncoderInAConstantExpressionGivesTheRunTimeBytes) {
+  constexpr auto at_compile_time = constant_frame_bytes();
+  NavFrame f{};
+  f.counter = 0x1234U;
+  f.status = 0x0110U;
+  f.imu_sequence = 0xFEU;
+  f.samples = 2U;
+  f.lat_rad = 0.97302;
+  f.lon_rad = -2.5;
+  f.h_m = 3000.25;
+  f.v_east_mps = 200.5F;
+  f.wander_rad = 3.0F;
+  EXPECT_EQ(at_compile_time, reference_bytes(f));
 }
 
 // Fixed point into binary64 and binary32 with integer arithmetic: against the host's rounding of

@@ -85,22 +85,20 @@ template <class P>
                                                      std::uint16_t counter, std::uint16_t status,
                                                      std::uint8_t imu_sequence,
                                                      std::uint8_t samples) {
-  proto::NavFrame frame{};
-  frame.counter = counter;
-  frame.status = status;
-  frame.imu_sequence = imu_sequence;
-  frame.samples = samples;
-  frame.lat_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lat_rad));
-  frame.lon_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lon_rad));
-  frame.h_m = std::bit_cast<double>(proto::binary64_bits_of(out.h_m));
-  frame.v_east_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_east_mps));
-  frame.v_north_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_north_mps));
-  frame.v_up_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_up_mps));
-  frame.heading_rad = std::bit_cast<float>(proto::binary32_bits_of(out.heading_rad));
-  frame.pitch_rad = std::bit_cast<float>(proto::binary32_bits_of(out.pitch_rad));
-  frame.roll_rad = std::bit_cast<float>(proto::binary32_bits_of(out.roll_rad));
-  frame.wander_rad = std::bit_cast<float>(proto::binary32_bits_of(out.wander_rad));
-  return frame;
+  return {.counter = counter,
+          .status = status,
+          .imu_sequence = imu_sequence,
+          .samples = samples,
+          .lat_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lat_rad)),
+          .lon_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lon_rad)),
+          .h_m = std::bit_cast<double>(proto::binary64_bits_of(out.h_m)),
+          .v_east_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_east_mps)),
+          .v_north_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_north_mps)),
+          .v_up_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_up_mps)),
+          .heading_rad = std::bit_cast<float>(proto::binary32_bits_of(out.heading_rad)),
+          .pitch_rad = std::bit_cast<float>(proto::binary32_bits_of(out.pitch_rad)),
+          .roll_rad = std::bit_cast<float>(proto::binary32_bits_of(out.roll_rad)),
+          .wander_rad = std::bit_cast<float>(proto::binary32_bits_of(out.wander_rad))};
 }
 
 enum class Stage : std::uint8_t { decode, filter, compensate, step, output, count };

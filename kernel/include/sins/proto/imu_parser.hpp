@@ -24,7 +24,7 @@
 // is reported by the push of its own last byte. docs/timing.md gives the measured instructions
 // of the cycle's decode stage on the Cortex-M4F and on x86-64 (a frame, and 64 bytes of noise,
 // sync words and failed frames). No allocation, no blocking; under 100 bytes of state and 512
-// bytes of read-only table (the window table, besides the 512-byte CRC table).
+// bytes of read-only table (the window table, besides the CRC's tables in crc16.hpp).
 //
 // Counters (ImuParserCounters) count modulo 2^32. The sequence counters apply the rule of
 // docs/imu-frame.md: between consecutive accepted frames a counter jump of k + 1 (mod 256) means k
@@ -111,17 +111,32 @@ class ImuFrameParser {
       complete = since_frame_ == imu_frame_size && check_window(out);
       return taken;
     }
-    for (std::size_t k = 0; k < n; ++k) {
-      window_step(bytes[k]);
-      since_frame_ = kSinceFrameCap;
-      ++counters_.bytes_dropped;
-      if (check_window(out)) {
-        complete = true;
-        return k + 1U;
+    // Hunting. The window's CRC register and ring index stay in locals, and only a window that
+    // begins with the sync is checked: any other is no frame, and, with since_frame_ at its cap,
+    // was not due either, so its check would change nothing. Every byte is dropped as it is
+    // pushed.
+    std::uint16_t crc = crc_;
+    std::size_t head = head_;
+    since_frame_ = kSinceFrameCap;
+    std::size_t k = 0;
+    bool accepted = false;
+    while (k < n && !accepted) {
+      const std::uint8_t byte = bytes[k];
+      ++k;
+      crc = crc16_ccitt_false_slide(crc, ring_[head + imu_frame_size - 2U], ring_[head],
+                                    imu_frame_crc_window_table);
+      ring_[head] = byte;
+      ring_[head + imu_frame_size] = byte;
+      head = (head + 1U) & (imu_frame_size - 1U);
+      if (ring_[head] == imu_frame_sync0 && ring_[head + 1U] == imu_frame_sync1) {
+        accepted = check_window_at(head, crc, out);
       }
     }
-    complete = false;
-    return n;
+    crc_ = crc;
+    head_ = static_cast<std::uint8_t>(head);
+    counters_.bytes_dropped += static_cast<std::uint32_t>(k);
+    complete = accepted;
+    return k;
   }
 
   // Feeds n bytes; calls sink(const ImuFrame&) for each frame completed, in order. Returns the
@@ -165,28 +180,20 @@ class ImuFrameParser {
     head_ = static_cast<std::uint8_t>((head_ + 1U) & (imu_frame_size - 1U));
   }
 
-  // Ring index of window byte k (k = 0 is the oldest of the last 32 bytes).
-  [[nodiscard]] constexpr std::size_t at(std::size_t k) const {
-    return static_cast<std::size_t>(head_) + k;
-  }
-
-  [[nodiscard]] constexpr std::uint32_t window_u32_le(std::size_t k) const {
-    std::uint32_t v = 0;
-    for (std::size_t i = 0; i < 4U; ++i) {
-      v |= static_cast<std::uint32_t>(ring_[at(k + i)]) << (8U * i);
-    }
-    return v;
-  }
-
   // Whether the window, which no longer overlaps the last accepted frame, is a frame: sync and
   // CRC. Accepts it (and returns true) or counts why not.
-  constexpr bool check_window(ImuFrame& out) {
+  constexpr bool check_window(ImuFrame& out) { return check_window_at(head_, crc_, out); }
+
+  // check_window for the window that begins at ring index `head` and whose bytes 0-29 have the CRC
+  // `crc` (the hunt keeps both in locals; head_ and crc_ are set when it ends).
+  constexpr bool check_window_at(std::size_t head, std::uint16_t crc, ImuFrame& out) {
+    const std::uint8_t* window = &ring_[head];
     const bool expected_here = locked_ && since_frame_ == imu_frame_size;
-    const bool sync = ring_[at(0U)] == imu_frame_sync0 && ring_[at(1U)] == imu_frame_sync1;
+    const bool sync = window[0] == imu_frame_sync0 && window[1] == imu_frame_sync1;
     const auto stored_crc = static_cast<std::uint16_t>(
-        static_cast<unsigned>(ring_[at(imu_frame_crc_offset)]) |
-        (static_cast<unsigned>(ring_[at(imu_frame_crc_offset + 1U)]) << 8U));
-    if (!sync || crc_ != stored_crc) {
+        static_cast<unsigned>(window[imu_frame_crc_offset]) |
+        (static_cast<unsigned>(window[imu_frame_crc_offset + 1U]) << 8U));
+    if (!sync || crc != stored_crc) {
       if (sync) {
         ++counters_.crc_errors;
       }
@@ -196,20 +203,21 @@ class ImuFrameParser {
       }
       return false;
     }
-    accept(out);
+    accept(window, out);
     return true;
   }
 
-  // The window is a frame: decode it (the field layout of decode_imu_frame) and update the counts.
-  constexpr void accept(ImuFrame& out) {
-    out.sequence = ring_[at(2U)];
-    out.status = ring_[at(3U)];
+  // The window (its 32 bytes from `window` on) is a frame: decode it (the field layout of
+  // decode_imu_frame) and update the counts.
+  constexpr void accept(const std::uint8_t* window, ImuFrame& out) {
+    out.sequence = window[2];
+    out.status = window[3];
     for (std::size_t k = 0; k < 3U; ++k) {
-      out.fog[k] = std::bit_cast<float>(window_u32_le(4U + 4U * k));
-      out.acc[k] = std::bit_cast<float>(window_u32_le(16U + 4U * k));
+      out.fog[k] = std::bit_cast<float>(load_le32(window + 4U + 4U * k));
+      out.acc[k] = std::bit_cast<float>(load_le32(window + 16U + 4U * k));
     }
     out.temperature_centi_c = std::bit_cast<std::int16_t>(static_cast<std::uint16_t>(
-        static_cast<unsigned>(ring_[at(28U)]) | (static_cast<unsigned>(ring_[at(29U)]) << 8U)));
+        static_cast<unsigned>(window[28]) | (static_cast<unsigned>(window[29]) << 8U)));
 
     ++counters_.good_frames;
     if (have_sequence_) {

@@ -97,13 +97,6 @@ template <int FractionBits, int ExponentBits>
   return sign | (biased << FractionBits) | fraction;
 }
 
-constexpr void put_le(std::uint8_t (&out)[nav_frame_size], std::size_t at, std::uint64_t v,
-                      std::size_t bytes) {
-  for (std::size_t k = 0; k < bytes; ++k) {
-    out[at + k] = static_cast<std::uint8_t>((v >> (8U * k)) & 0xFFU);
-  }
-}
-
 [[nodiscard]] constexpr std::uint64_t get_le(const std::uint8_t (&in)[nav_frame_size],
                                              std::size_t at, std::size_t bytes) {
   std::uint64_t v = 0;
@@ -149,25 +142,38 @@ template <class T>
   }
 }
 
-// The 64 frame bytes, CRC included. All bytes are written.
+// The 64 frame bytes, CRC included. All bytes are written. The frame goes out as 16 little-endian
+// words (bytes 4k to 4k + 3 in word k): each is stored with store_le32 (the bytes of the layout
+// above on any host byte order) and enters the CRC as it is, four bytes per step
+// (crc16_ccitt_false_swapped_word).
 constexpr void encode_nav_frame(const NavFrame& f, std::uint8_t (&out)[nav_frame_size]) {
-  out[0] = nav_frame_sync0;
-  out[1] = nav_frame_sync1;
-  detail::put_le(out, 2U, f.counter, 2U);
-  detail::put_le(out, 4U, f.status, 2U);
-  out[6] = f.imu_sequence;
-  out[7] = f.samples;
-  detail::put_le(out, 8U, std::bit_cast<std::uint64_t>(f.lat_rad), 8U);
-  detail::put_le(out, 16U, std::bit_cast<std::uint64_t>(f.lon_rad), 8U);
-  detail::put_le(out, 24U, std::bit_cast<std::uint64_t>(f.h_m), 8U);
+  std::uint32_t s = crc16_ccitt_false_swapped_init;
+  std::size_t at = 0;
+  const auto put = [&](std::uint32_t word) {
+    store_le32(&out[at], word);
+    s = crc16_ccitt_false_swapped_word(s, word);
+    at += 4U;
+  };
+  put(static_cast<std::uint32_t>(nav_frame_sync0) |
+      (static_cast<std::uint32_t>(nav_frame_sync1) << 8U) |
+      (static_cast<std::uint32_t>(f.counter) << 16U));
+  put(static_cast<std::uint32_t>(f.status) | (static_cast<std::uint32_t>(f.imu_sequence) << 16U) |
+      (static_cast<std::uint32_t>(f.samples) << 24U));
+  const double doubles[3] = {f.lat_rad, f.lon_rad, f.h_m};
+  for (const double x : doubles) {
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    put(static_cast<std::uint32_t>(bits & 0xFFFFFFFFU));
+    put(static_cast<std::uint32_t>(bits >> 32U));
+  }
   const float singles[7] = {f.v_east_mps, f.v_north_mps, f.v_up_mps,  f.heading_rad,
                             f.pitch_rad,  f.roll_rad,    f.wander_rad};
-  for (std::size_t k = 0; k < 7U; ++k) {
-    detail::put_le(out, 32U + 4U * k, std::bit_cast<std::uint32_t>(singles[k]), 4U);
+  for (const float x : singles) {
+    put(std::bit_cast<std::uint32_t>(x));
   }
-  out[60] = 0U;
-  out[61] = 0U;
-  detail::put_le(out, nav_frame_crc_offset, crc16_ccitt_false(out, nav_frame_crc_offset), 2U);
+  // The reserved bytes 60-61 (zero) end the CRC's bytes; the CRC goes into 62-63.
+  static_assert(nav_frame_crc_offset == 62U, "the CRC is the last half word");
+  s = crc16_ccitt_false_swapped_byte(crc16_ccitt_false_swapped_byte(s, 0U), 0U);
+  store_le32(&out[60], crc16_swap(s) << 16U);
 }
 
 // Frame bytes back to values; false (and `out` untouched) on a wrong sync or CRC.
