@@ -176,7 +176,8 @@ class NavCycle {
 
     // 1. Decode: every complete frame joins the queue, a sequence gap adds held samples first.
     const proto::ImuParserCounters before = parser_.counters();
-    proto::ImuFrame imu_frame{};
+    // Written by push_some when it completes a frame, and read only then: not zeroed first.
+    proto::ImuFrame imu_frame;
     for (std::size_t i = 0; i < n;) {
       bool complete = false;
       i += parser_.push_some(bytes + i, n - i, imu_frame, complete);

@@ -7,8 +7,6 @@
 // homogeneous operations in vec3.hpp and mat3.hpp; fixed point rounds the exact sum once.
 #pragma once
 
-#include <type_traits>
-
 #include "sins/math/mat3.hpp"
 #include "sins/math/vec3.hpp"
 #include "sins/scalar/traits.hpp"
@@ -39,19 +37,9 @@ template <class R, class A, class B>
            sins::difference_of_products<R>(a.v[0], b.v[1], a.v[1], b.v[0])}};
 }
 
-// M * v in R: r_i = (M_i0*v0 + M_i1*v1) + M_i2*v2. For floating point always inlined, as
-// generate_mat3 (mat3.hpp) is: nine products and six sums, less than the call's own moves.
+// M * v in R: r_i = (M_i0*v0 + M_i1*v1) + M_i2*v2.
 template <class R, class A, class B>
-requires std::is_floating_point_v<R>
-[[nodiscard, gnu::always_inline]] constexpr Vec3<R> mat_vec(const Mat3<A>& m, const Vec3<B>& v) {
-  return {{sins::sum_of_products<R>(m.m[0][0], v.v[0], m.m[0][1], v.v[1], m.m[0][2], v.v[2]),
-           sins::sum_of_products<R>(m.m[1][0], v.v[0], m.m[1][1], v.v[1], m.m[1][2], v.v[2]),
-           sins::sum_of_products<R>(m.m[2][0], v.v[0], m.m[2][1], v.v[1], m.m[2][2], v.v[2])}};
-}
-
-template <class R, class A, class B>
-requires(!std::is_floating_point_v<R>)
-    [[nodiscard]] constexpr Vec3<R> mat_vec(const Mat3<A>& m, const Vec3<B>& v) {
+[[nodiscard]] constexpr Vec3<R> mat_vec(const Mat3<A>& m, const Vec3<B>& v) {
   Vec3<R> r{};
   for (int i = 0; i < 3; ++i) {
     r.v[i] = sins::sum_of_products<R>(m.m[i][0], v.v[0], m.m[i][1], v.v[1], m.m[i][2], v.v[2]);
