@@ -260,7 +260,7 @@ struct Inputs {
   std::vector<std::uint8_t> bytes = make_frames(T::increments);
   std::vector<typename T::raw_type> raw;             // parsed and converted, sensor axes
   std::vector<typename T::sample_type> compensated;  // body axes, the Compensator's output
-  std::vector<nav::NavOutputs<P>> outputs;           // after consecutive steps
+  std::vector<nav::FrameOutputs> outputs;            // after consecutive steps
   bool ordinary = true;
 
   Inputs() {
@@ -473,7 +473,7 @@ void BM_outputs(benchmark::State& state) {
     // One step between calls, as in the cycle; not timed.
     navigator.step(in.compensated[k % kRing]);
     const Clock::time_point t0 = Clock::now();
-    const nav::NavOutputs<P> out = navigator.frame_outputs();
+    const nav::FrameOutputs out = navigator.frame_outputs();
     benchmark::DoNotOptimize(out);
     const Clock::time_point t1 = Clock::now();
     latencies.add(t0, t1);
@@ -495,16 +495,16 @@ void BM_output_frame(benchmark::State& state) {
   std::size_t k = 0;
   Latencies latencies(state);
   for (auto _ : state) {
-    const nav::NavOutputs<P>* outputs = &in.outputs[k % kOutputRing];
+    const nav::FrameOutputs* outputs = &in.outputs[k % kOutputRing];
     const auto imu_sequence = static_cast<std::uint8_t>(k & 0xFFU);
     const Clock::time_point t0 = Clock::now();
-    const nav::NavOutputs<P>& out = *outputs;
+    const nav::FrameOutputs& out = *outputs;
     std::uint16_t status = 0U;
     if (out.status != 0U) {
       status |= proto::NavFrame::status_fixed_overflow;
     }
     const proto::NavFrame frame =
-        cycle::nav_frame_of<P>(out, output_counter++, status, imu_sequence, 1U);
+        cycle::nav_frame_of(out, output_counter++, status, imu_sequence, 1U);
     proto::encode_nav_frame(frame, frame_out);
     benchmark::DoNotOptimize(frame_out);
     const Clock::time_point t1 = Clock::now();

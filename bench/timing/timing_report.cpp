@@ -925,7 +925,9 @@ void budget_section(std::string& o, const Inputs& in, const Axes& a) {
       "additions of 64-bit fixed-point numbers: on the Cortex-M4F the exact 128-bit products from "
       "UMULL and UMAAL, summed, rounded once and saturated, and the additions with their overflow "
       "from the V flag, in assembly (`kernel/include/sins/scalar/fixed.hpp`), a few hundred "
-      "operations per step.";
+      "operations per step. The output stage computes the frame's binary32 fields (velocity and "
+      "angles) on the FPU in binary32 (`sins::nav::frame_outputs`); the frame's latitude and "
+      "longitude stay in fixed point (two atan2 and one square root).";
   const std::pair<std::string, const std::string*> texts[] = {
       {"f32", &f32_text}, {"f64", &f64_text}, {"q64", &q64_text}};
   std::string missed;

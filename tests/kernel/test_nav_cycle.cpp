@@ -340,68 +340,111 @@ TYPED_TEST(NavCycleTest, TheFlownCycleFiltersAheadOfTheCompensationThreeSamplesL
   EXPECT_LT(filtered_v, 0.05 * unfiltered_v);
 }
 
-// f64's frame outputs compute velocity and angles in binary32 (nav::frame_outputs): position bit
-// for bit as outputs(), the rest within a few binary32 rounding steps of outputs() rounded to
-// binary32. Over random attitudes, positions up to the pole, wander angles and velocities, the
-// largest differences are printed (wander and heading are left out at the pole, where they are
-// not defined). The bounds: 2^-21 rad for the angles (two ulp at pi), and 2^-20 relative to the
-// horizontal speed (at least 1 m/s) for the velocity, which the binary32 errors of the wander
-// angle and of its sincos also rotate.
-TEST(FrameOutputs, F64VelocityAndAnglesAreWithinBinary32RoundingOfOutputs) {
-  using P = sins::nav::PresetF64;
+// The f64 and q64 frame outputs compute velocity and angles in binary32 (nav::frame_outputs):
+// position bit for bit as outputs() rounded to binary64, the rest within a few binary32 rounding
+// steps of outputs() rounded to binary32. Over random attitudes, positions up to the pole, wander
+// angles and velocities, the largest differences are printed (wander and heading are left out at
+// the pole, where they are not defined). The bounds: 2^-21 rad for the angles (two ulp at pi), and
+// 2^-20 relative to the horizontal speed (at least 1 m/s) for the velocity, which the binary32
+// errors of the wander angle and of its sincos also rotate.
+template <class P>
+void expect_frame_outputs_within_binary32_rounding(const char* name) {
   std::mt19937_64 rng(11U);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double pi = 3.141592653589793;
   double worst_angle = 0.0;
   double worst_velocity = 0.0;
   for (int k = 0; k < 20000; ++k) {
-    sins::nav::InitialConditions<P> ic{};
-    ic.lat_rad = k % 10 == 0 ? pi / 2.0 * (k % 20 == 0 ? 1.0 : -1.0) : unit(rng) * pi / 2.0;
-    ic.lon_rad = unit(rng) * pi;
-    ic.wander_rad = unit(rng) * pi;
-    ic.h_m = 3000.0 * (1.0 + unit(rng));
-    ic.heading_rad = unit(rng) * pi;
-    ic.pitch_rad = unit(rng) * pi / 2.0 * 0.999;
-    ic.roll_rad = unit(rng) * pi;
+    const double lat = k % 10 == 0 ? pi / 2.0 * (k % 20 == 0 ? 1.0 : -1.0) : unit(rng) * pi / 2.0;
+    const double lon = unit(rng) * pi;
+    const double wander = unit(rng) * pi;
+    const double h = 3000.0 * (1.0 + unit(rng));
+    const double heading = unit(rng) * pi;
+    const double pitch = unit(rng) * pi / 2.0 * 0.999;
+    const double roll = unit(rng) * pi;
     const double speed = 300.0 * std::abs(unit(rng));
-    ic.v_east_mps = speed * unit(rng);
-    ic.v_north_mps = speed * unit(rng);
-    ic.v_up_mps = 10.0 * unit(rng);
+    const double v_east = speed * unit(rng);
+    const double v_north = speed * unit(rng);
+    const double v_up = 10.0 * unit(rng);
+    sins::nav::InitialConditions<P> ic{};
+    ic.lat_rad = from_host<typename P::angle>(lat);
+    ic.lon_rad = from_host<typename P::angle>(lon);
+    ic.wander_rad = from_host<typename P::angle>(wander);
+    ic.h_m = from_host<typename P::height>(h);
+    ic.heading_rad = from_host<typename P::angle>(heading);
+    ic.pitch_rad = from_host<typename P::angle>(pitch);
+    ic.roll_rad = from_host<typename P::angle>(roll);
+    ic.v_east_mps = from_host<typename P::vel>(v_east);
+    ic.v_north_mps = from_host<typename P::vel>(v_north);
+    ic.v_up_mps = from_host<typename P::vel>(v_up);
     const sins::nav::NavState<P> state = sins::nav::initial_state<P>(ic);
     const auto exact = sins::nav::outputs<P>(state);
-    const auto frame = sins::nav::frame_outputs<P>(state);
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.lat_rad),
-              std::bit_cast<std::uint64_t>(exact.lat_rad));
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.lon_rad),
-              std::bit_cast<std::uint64_t>(exact.lon_rad));
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.h_m), std::bit_cast<std::uint64_t>(exact.h_m));
-    const auto single = [](double x) { return static_cast<double>(static_cast<float>(x)); };
+    const sins::nav::FrameOutputs frame = sins::nav::frame_outputs<P>(state);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.lat_rad), sins::binary64_bits_of(exact.lat_rad));
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.lon_rad), sins::binary64_bits_of(exact.lon_rad));
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(frame.h_m), sins::binary64_bits_of(exact.h_m));
+    const auto single = [](auto x) { return static_cast<double>(sins::to_binary32(x)); };
     // Angles that wrap at +-pi compare modulo 2 pi.
-    const auto angle_difference = [&](double a, double b) {
-      double d = std::abs(single(a) - single(b));
+    const auto angle_difference = [&](float a, auto b) {
+      double d = std::abs(static_cast<double>(a) - single(b));
       return std::min(d, 2.0 * pi - d);
     };
-    const bool at_pole = std::abs(std::abs(ic.lat_rad) - pi / 2.0) < 1e-12;
+    const bool at_pole = std::abs(std::abs(lat) - pi / 2.0) < 1e-12;
     const double d_angle =
         std::max({at_pole ? 0.0 : angle_difference(frame.wander_rad, exact.wander_rad),
                   at_pole ? 0.0 : angle_difference(frame.heading_rad, exact.heading_rad),
                   angle_difference(frame.pitch_rad, exact.pitch_rad),
                   angle_difference(frame.roll_rad, exact.roll_rad)});
     const double d_velocity =
-        std::max({std::abs(single(frame.v_east_mps) - single(exact.v_east_mps)),
-                  std::abs(single(frame.v_north_mps) - single(exact.v_north_mps)),
-                  std::abs(single(frame.v_up_mps) - single(exact.v_up_mps))}) /
-        std::max(std::hypot(ic.v_east_mps, ic.v_north_mps), 1.0);
+        std::max({std::abs(static_cast<double>(frame.v_east_mps) - single(exact.v_east_mps)),
+                  std::abs(static_cast<double>(frame.v_north_mps) - single(exact.v_north_mps)),
+                  std::abs(static_cast<double>(frame.v_up_mps) - single(exact.v_up_mps))}) /
+        std::max(std::hypot(v_east, v_north), 1.0);
     worst_angle = std::max(worst_angle, d_angle);
     worst_velocity = std::max(worst_velocity, d_velocity);
   }
   std::printf(
-      "[ figures  ] f64 frame outputs against outputs(): angles %.3e rad, velocity %.3e "
+      "[ figures  ] %s frame outputs against outputs(): angles %.3e rad, velocity %.3e "
       "relative to the horizontal speed\n",
-      worst_angle, worst_velocity);
-  EXPECT_LE(worst_angle, std::ldexp(1.0, -21));
-  EXPECT_LE(worst_velocity, std::ldexp(1.0, -20));
-  EXPECT_GT(worst_angle, 0.0);  // binary32 arithmetic does differ from binary64 rounded
+      name, worst_angle, worst_velocity);
+  EXPECT_LE(worst_angle, std::ldexp(1.0, -21)) << name;
+  EXPECT_LE(worst_velocity, std::ldexp(1.0, -20)) << name;
+  EXPECT_GT(worst_angle, 0.0) << name;  // binary32 arithmetic does differ from P's rounded
+}
+
+TEST(FrameOutputs, F64VelocityAndAnglesAreWithinBinary32RoundingOfOutputs) {
+  expect_frame_outputs_within_binary32_rounding<sins::nav::PresetF64>("f64");
+}
+
+TEST(FrameOutputs, Q64VelocityAndAnglesAreWithinBinary32RoundingOfOutputs) {
+  expect_frame_outputs_within_binary32_rounding<sins::nav::PresetQ64>("q64");
+}
+
+// f32's frame outputs are outputs() itself.
+TEST(FrameOutputs, F32AreOutputsThemselves) {
+  using P = sins::nav::PresetF32;
+  sins::nav::InitialConditions<P> ic{};
+  ic.lat_rad = 0.973F;
+  ic.lon_rad = -2.5F;
+  ic.wander_rad = 0.3F;
+  ic.h_m = 3000.0F;
+  ic.heading_rad = 1.2F;
+  ic.pitch_rad = -0.1F;
+  ic.roll_rad = 0.05F;
+  ic.v_east_mps = 150.0F;
+  ic.v_north_mps = -40.0F;
+  ic.v_up_mps = 2.0F;
+  const sins::nav::NavState<P> state = sins::nav::initial_state<P>(ic);
+  const auto exact = sins::nav::outputs<P>(state);
+  const sins::nav::FrameOutputs frame = sins::nav::frame_outputs<P>(state);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(frame.lat_rad),
+            std::bit_cast<std::uint64_t>(static_cast<double>(exact.lat_rad)));
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(frame.heading_rad),
+            std::bit_cast<std::uint32_t>(exact.heading_rad));
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(frame.v_east_mps),
+            std::bit_cast<std::uint32_t>(exact.v_east_mps));
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(frame.roll_rad),
+            std::bit_cast<std::uint32_t>(exact.roll_rad));
 }
 
 }  // namespace

@@ -78,10 +78,8 @@ struct PassThrough {
 };
 
 // The navigation output frame of a solution (docs/nav-frame.md): the header fields as given, the
-// outputs exactly in binary64 (position) and rounded once to binary32 (velocity and angles). The
-// cycle hands it nav::frame_outputs.
-template <class P>
-[[nodiscard]] constexpr proto::NavFrame nav_frame_of(const nav::NavOutputs<P>& out,
+// values as nav::frame_outputs gives them (binary64 position, binary32 velocity and angles).
+[[nodiscard]] constexpr proto::NavFrame nav_frame_of(const nav::FrameOutputs& out,
                                                      std::uint16_t counter, std::uint16_t status,
                                                      std::uint8_t imu_sequence,
                                                      std::uint8_t samples) {
@@ -89,16 +87,16 @@ template <class P>
           .status = status,
           .imu_sequence = imu_sequence,
           .samples = samples,
-          .lat_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lat_rad)),
-          .lon_rad = std::bit_cast<double>(proto::binary64_bits_of(out.lon_rad)),
-          .h_m = std::bit_cast<double>(proto::binary64_bits_of(out.h_m)),
-          .v_east_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_east_mps)),
-          .v_north_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_north_mps)),
-          .v_up_mps = std::bit_cast<float>(proto::binary32_bits_of(out.v_up_mps)),
-          .heading_rad = std::bit_cast<float>(proto::binary32_bits_of(out.heading_rad)),
-          .pitch_rad = std::bit_cast<float>(proto::binary32_bits_of(out.pitch_rad)),
-          .roll_rad = std::bit_cast<float>(proto::binary32_bits_of(out.roll_rad)),
-          .wander_rad = std::bit_cast<float>(proto::binary32_bits_of(out.wander_rad))};
+          .lat_rad = out.lat_rad,
+          .lon_rad = out.lon_rad,
+          .h_m = out.h_m,
+          .v_east_mps = out.v_east_mps,
+          .v_north_mps = out.v_north_mps,
+          .v_up_mps = out.v_up_mps,
+          .heading_rad = out.heading_rad,
+          .pitch_rad = out.pitch_rad,
+          .roll_rad = out.roll_rad,
+          .wander_rad = out.wander_rad};
 }
 
 enum class Stage : std::uint8_t { decode, filter, compensate, step, output, count };
@@ -248,12 +246,12 @@ class NavCycle {
     const std::uint32_t t2 = Clock::cycles();
 
     // 5. The output frame.
-    const nav::NavOutputs<P> out = navigator_.frame_outputs();
+    const nav::FrameOutputs out = navigator_.frame_outputs();
     if (out.status != 0U) {
       status |= proto::NavFrame::status_fixed_overflow;
     }
     const proto::NavFrame frame =
-        nav_frame_of<P>(out, output_counter_++, status, last_imu_sequence_, stepped);
+        nav_frame_of(out, output_counter_++, status, last_imu_sequence_, stepped);
     proto::encode_nav_frame(frame, frame_out);
     const std::uint32_t t3 = Clock::cycles();
 

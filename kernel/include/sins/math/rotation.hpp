@@ -5,6 +5,8 @@
 // (float_math.hpp, fixed_math.hpp), so the cost is the same for every rotation vector.
 #pragma once
 
+#include <type_traits>
+
 #include "sins/math/fixed_math.hpp"
 #include "sins/math/float_math.hpp"
 #include "sins/math/mat3.hpp"
@@ -49,9 +51,20 @@ template <class D>
 
 }  // namespace detail
 
-// exp(skew(phi)) in the matrix type D from a rotation vector phi (rad) in A.
+// exp(skew(phi)) in the matrix type D from a rotation vector phi (rad) in A. For fixed point the
+// function is never inlined: its products are long, and inlined into the navigation step it made
+// the q64 step 236 instructions longer on the Cortex-M4F than the call (cycle-cost firmware).
 template <class D, class A>
+requires std::is_floating_point_v<D>
 [[nodiscard]] constexpr Mat3<D> rotation_matrix(const Vec3<A>& phi_rad) {
+  const auto t = detail::rotation_terms<D>(phi_rad);
+  const D phi_sq = t.norm_sq();
+  return detail::rodrigues(t, sin_x_over_x(phi_sq), one_minus_cos_x_over_x_sq(phi_sq));
+}
+
+template <class D, class A>
+requires(!std::is_floating_point_v<D>)
+    [[nodiscard, gnu::noinline]] constexpr Mat3<D> rotation_matrix(const Vec3<A>& phi_rad) {
   const auto t = detail::rotation_terms<D>(phi_rad);
   const D phi_sq = t.norm_sq();
   return detail::rodrigues(t, sin_x_over_x(phi_sq), one_minus_cos_x_over_x_sq(phi_sq));

@@ -229,7 +229,7 @@ class Navigator {
   }
 
   // The solution as the navigation frame carries it (nav::frame_outputs), with the status.
-  [[nodiscard]] NavOutputs<P> frame_outputs() {
+  [[nodiscard]] FrameOutputs frame_outputs() {
     return with_status([this] { return nav::frame_outputs<P>(state_); });
   }
 
@@ -248,10 +248,10 @@ class Navigator {
  private:
   // The outputs `compute` gives, with the fixed-point status raised before and during it.
   template <class Compute>
-  [[nodiscard]] NavOutputs<P> with_status(Compute compute) {
+  [[nodiscard]] auto with_status(Compute compute) {
     status_ |= fixed_status();
     clear_fixed_status();
-    NavOutputs<P> out = compute();
+    auto out = compute();
     status_ |= fixed_status();
     clear_fixed_status();
     out.status = status_;

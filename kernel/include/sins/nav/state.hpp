@@ -9,6 +9,7 @@
 #include "sins/math/float_math.hpp"
 #include "sins/math/mat3.hpp"
 #include "sins/math/vec3.hpp"
+#include "sins/scalar/ieee_bits.hpp"
 #include "sins/scalar/traits.hpp"
 
 #include <cstdint>
@@ -161,52 +162,84 @@ template <class P>
   return out;
 }
 
-// The outputs the navigation frame carries (docs/nav-frame.md), each computed in the precision
-// the frame carries it in. Latitude, longitude and height are binary64 in the frame and come from
-// outputs(). Velocity and the four angles are binary32 in the frame: when P's scalars are binary64
-// they are computed in binary32, from the state's elements rounded once to binary32, by the same
-// formulas as outputs(). On a processor whose FPU is single precision that replaces software
-// binary64 by the FPU; the result is within a few binary32 ulp of outputs() rounded to binary32
-// (tests/kernel/test_nav_cycle.cpp). Every other preset gives outputs() itself.
-template <class P>
-[[nodiscard]] constexpr NavOutputs<P> frame_outputs(const NavState<P>& s) {
-  constexpr bool binary64 = std::is_same_v<typename P::dcm, double> &&
-                            std::is_same_v<typename P::angle, double> &&
-                            std::is_same_v<typename P::vel, double>;
-  if constexpr (!binary64) {
-    return outputs<P>(s);
-  } else {
-    using F = float;
-    const auto single = [](double x) { return static_cast<F>(x); };
-    const auto& c = s.c_ne.m;
-    NavOutputs<P> out{};
-    const double horizontal = math::hypot(c[0][2], c[1][2]);  // cos(lat), precise near the poles
-    out.lat_rad = math::atan2(c[2][2], horizontal);
-    out.lon_rad = math::atan2(c[1][2], c[0][2]);
-    out.h_m = s.h_m;
+// The solution as the navigation frame carries it (docs/nav-frame.md): position in binary64,
+// velocity and the four angles in binary32, and the fixed-point status (as NavOutputs).
+struct FrameOutputs {
+  double lat_rad;
+  double lon_rad;
+  double h_m;
+  float v_east_mps;
+  float v_north_mps;
+  float v_up_mps;
+  float heading_rad;
+  float pitch_rad;
+  float roll_rad;
+  float wander_rad;
+  std::uint32_t status;
+};
 
-    const F wander = math::atan2(single(c[2][0]), single(c[2][1]));
+// The outputs the navigation frame carries, each computed in the precision the frame carries it
+// in. Latitude, longitude and height are binary64 in the frame: outputs()' values, rounded once
+// to binary64. Velocity and the four angles are binary32 in the frame: for the f32 preset they
+// are outputs()' own; for every other preset they are computed in binary32, from the state's
+// elements rounded once to binary32 (to_binary32: the IEEE conversion of a double, integer
+// arithmetic for fixed point), by the same formulas as outputs(). On a processor whose FPU is
+// single precision that replaces software binary64 and 64-bit fixed-point arithmetic by the FPU,
+// with the same bits on every target; the result is within a few binary32 ulp of outputs()
+// rounded to binary32 (tests/kernel/test_nav_cycle.cpp). The status is left 0 (the navigator
+// sets it).
+template <class P>
+[[nodiscard]] constexpr FrameOutputs frame_outputs(const NavState<P>& s) {
+  constexpr bool binary32 = std::is_same_v<typename P::dcm, float> &&
+                            std::is_same_v<typename P::angle, float> &&
+                            std::is_same_v<typename P::vel, float>;
+  FrameOutputs out{};
+  if constexpr (binary32) {
+    const NavOutputs<P> o = outputs<P>(s);
+    out.lat_rad = to_binary64(o.lat_rad);
+    out.lon_rad = to_binary64(o.lon_rad);
+    out.h_m = to_binary64(o.h_m);
+    out.v_east_mps = o.v_east_mps;
+    out.v_north_mps = o.v_north_mps;
+    out.v_up_mps = o.v_up_mps;
+    out.heading_rad = o.heading_rad;
+    out.pitch_rad = o.pitch_rad;
+    out.roll_rad = o.roll_rad;
+    out.wander_rad = o.wander_rad;
+  } else {
+    // Position: outputs()' formulas in P.
+    using D = typename P::dcm;
+    using A = typename P::angle;
+    const auto& c = s.c_ne.m;
+    const D horizontal = math::hypot(c[0][2], c[1][2]);  // cos(lat), precise near the poles
+    out.lat_rad = to_binary64(math::atan2(scalar_cast<A>(c[2][2]), scalar_cast<A>(horizontal)));
+    out.lon_rad = to_binary64(math::atan2(scalar_cast<A>(c[1][2]), scalar_cast<A>(c[0][2])));
+    out.h_m = to_binary64(s.h_m);
+
+    // Velocity and angles: outputs()' formulas in binary32.
+    using F = float;
+    const F wander = math::atan2(to_binary32(c[2][0]), to_binary32(c[2][1]));
     const auto wan = math::sincos(wander);
     const F sd = wan.sin;
     const F cd = wan.cos;
-    const F v0 = single(s.v_n_mps.v[0]);
-    const F v1 = single(s.v_n_mps.v[1]);
+    const F v0 = to_binary32(s.v_n_mps.v[0]);
+    const F v1 = to_binary32(s.v_n_mps.v[1]);
     out.wander_rad = wander;
     out.v_east_mps = cd * v0 - sd * v1;
     out.v_north_mps = sd * v0 + cd * v1;
-    out.v_up_mps = s.v_n_mps.v[2];  // rounded once to binary32 by the frame
+    out.v_up_mps = to_binary32(s.v_n_mps.v[2]);
 
     // C_BG = C_NG C_BN; only its first column and third row are needed.
     const auto& b = s.c_bn.m;
-    const F b00 = single(b[0][0]);
-    const F b10 = single(b[1][0]);
+    const F b00 = to_binary32(b[0][0]);
+    const F b10 = to_binary32(b[1][0]);
     const F g00 = cd * b00 - sd * b10;
     const F g10 = sd * b00 + cd * b10;
     out.heading_rad = math::atan2(g00, g10);
-    out.pitch_rad = math::atan2(single(b[2][0]), math::hypot(g00, g10));
-    out.roll_rad = math::atan2(-single(b[2][2]), single(b[2][1]));
-    return out;
+    out.pitch_rad = math::atan2(to_binary32(b[2][0]), math::hypot(g00, g10));
+    out.roll_rad = math::atan2(-to_binary32(b[2][2]), to_binary32(b[2][1]));
   }
+  return out;
 }
 
 }  // namespace sins::nav
