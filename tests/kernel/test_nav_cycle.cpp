@@ -148,6 +148,29 @@ TYPED_TEST(NavCycleTest, OneFramePerCycleStepsOnceAndMatchesTheNavigatorFedDirec
             sins::proto::binary32_bits_of(out.heading_rad));
 }
 
+// A frame's status bits stay with its own cycle: frames flagged saturated, one per cycle, then
+// clean frames through the same queue slots (the queue holds 8) carry no flag.
+TYPED_TEST(NavCycleTest, AFramesStatusDoesNotOutliveItsCycle) {
+  using P = TypeParam;
+  std::vector<ImuFrame> frames;
+  for (int m = 1; m <= 40; ++m) {
+    ImuFrame f = stationary_frame(m);
+    if (m <= 3) {
+      f.status = ImuFrame::status_gyro_saturated | ImuFrame::status_accel_saturated;
+    }
+    frames.push_back(f);
+  }
+  NavCycle<P, sins::nav::SeedRates> cycle;
+  cycle.initialize(config<P>());
+  const auto outputs = run_all(cycle, stream_of(frames), [](int) { return std::size_t{32}; });
+  ASSERT_EQ(outputs.size(), frames.size());
+  const std::uint16_t saturated =
+      sins::proto::NavFrame::status_gyro_saturated | sins::proto::NavFrame::status_accel_saturated;
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    EXPECT_EQ(outputs[k].status & saturated, k < 3U ? saturated : 0U) << k;
+  }
+}
+
 // The bytes split at random into cycles (0 to 100 bytes each): the same final state bit for bit,
 // and every cycle without a complete frame is flagged.
 TYPED_TEST(NavCycleTest, TheSolutionDoesNotDependOnHowTheBytesArrive) {

@@ -307,7 +307,21 @@ class NavCycle {
     // Lost frames (the parser's gap count grew) become held samples ahead of this one.
     const std::uint32_t lost = parser_.counters().frames_lost - frames_lost_seen_;
     frames_lost_seen_ = parser_.counters().frames_lost;
-    Pending p{{}, lost, frame.sequence, 0U, true};
+    if (pending_count_ == kQueue) {
+      // The queue is full: its oldest frame is given up and steps as a held sample.
+      const std::uint32_t given_up = pending_[pending_first_].held_before + 1U;
+      status |= pending_[pending_first_].status | proto::NavFrame::status_sample_held;
+      pop_pending();
+      pending_[pending_first_].held_before += given_up;
+    }
+    // The frame is written in its place in the queue (no copy); an unusable frame's values are
+    // never read.
+    Pending& p = pending_[(pending_first_ + pending_count_) % kQueue];
+    ++pending_count_;
+    p.held_before = lost;
+    p.sequence = frame.sequence;
+    p.status = 0U;
+    p.usable = true;
     if ((frame.status & proto::ImuFrame::status_gyro_saturated) != 0U) {
       p.status |= proto::NavFrame::status_gyro_saturated;
     }
@@ -325,15 +339,6 @@ class NavCycle {
       ++counts_.value_faults;
       p.usable = false;
     }
-    if (pending_count_ == kQueue) {
-      // The queue is full: its oldest frame is given up and steps as a held sample.
-      const std::uint32_t given_up = pending_[pending_first_].held_before + 1U;
-      status |= pending_[pending_first_].status | proto::NavFrame::status_sample_held;
-      pop_pending();
-      pending_[pending_first_].held_before += given_up;
-    }
-    pending_[(pending_first_ + pending_count_) % kQueue] = p;
-    ++pending_count_;
   }
 
   constexpr void pop_pending() {
