@@ -15,7 +15,7 @@ namespace {
 
 using sins::proto::NavFrame;
 
-NavFrame example() {
+constexpr NavFrame example() {
   NavFrame f{};
   f.counter = 0x1234U;
   f.status = NavFrame::status_sample_held | NavFrame::status_link_errors;
@@ -125,18 +125,8 @@ TEST(NavFrame, EncoderMatchesTheByteByByteLayoutOnRandomFrames) {
 
 // The encoder in a constant expression (its byte-by-byte path) gives the same bytes.
 constexpr std::array<std::uint8_t, sins::proto::nav_frame_size> constant_frame_bytes() {
-  NavFrame f{};
-  f.counter = 0x1234U;
-  f.status = 0x0110U;
-  f.imu_sequence = 0xFEU;
-  f.samples = 2U;
-  f.lat_rad = 0.97302;
-  f.lon_rad = -2.5;
-  f.h_m = 3000.25;
-  f.v_east_mps = 200.5F;
-  f.wander_rad = 3.0F;
   std::uint8_t b[sins::proto::nav_frame_size] = {};
-  sins::proto::encode_nav_frame(f, b);
+  sins::proto::encode_nav_frame(example(), b);
   std::array<std::uint8_t, sins::proto::nav_frame_size> out{};
   for (std::size_t k = 0; k < out.size(); ++k) {
     out[k] = b[k];
@@ -146,17 +136,7 @@ constexpr std::array<std::uint8_t, sins::proto::nav_frame_size> constant_frame_b
 
 TEST(NavFrame, EncoderInAConstantExpressionGivesTheRunTimeBytes) {
   constexpr auto at_compile_time = constant_frame_bytes();
-  NavFrame f{};
-  f.counter = 0x1234U;
-  f.status = 0x0110U;
-  f.imu_sequence = 0xFEU;
-  f.samples = 2U;
-  f.lat_rad = 0.97302;
-  f.lon_rad = -2.5;
-  f.h_m = 3000.25;
-  f.v_east_mps = 200.5F;
-  f.wander_rad = 3.0F;
-  EXPECT_EQ(at_compile_time, reference_bytes(f));
+  EXPECT_EQ(at_compile_time, reference_bytes(example()));
 }
 
 // Fixed point into binary64 and binary32 with integer arithmetic: against the host's rounding of
