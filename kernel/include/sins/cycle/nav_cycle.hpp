@@ -174,13 +174,11 @@ class NavCycle {
 
     // 1. Decode: every complete frame joins the queue, a sequence gap adds held samples first.
     const proto::ImuParserCounters before = parser_.counters();
-    // Written by push_some when it completes a frame, and read only then: not zeroed first.
-    proto::ImuFrame imu_frame;
     for (std::size_t i = 0; i < n;) {
       bool complete = false;
-      i += parser_.push_some(bytes + i, n - i, imu_frame, complete);
+      i += parser_.push_some(bytes + i, n - i, decoded_, complete);
       if (complete) {
-        take_frame(imu_frame, status);
+        take_frame(decoded_, status);
       }
     }
     const proto::ImuParserCounters& after = parser_.counters();
@@ -443,6 +441,9 @@ class NavCycle {
   Filter<raw_type> filter_{0.001F};
   proto::ImuFrameParser parser_{};
   Pending pending_[kQueue]{};
+  // The frame push_some completed last: written by it, read only right after (a member, so that no
+  // cycle zeroes a frame first).
+  proto::ImuFrame decoded_{};
   std::size_t pending_first_ = 0;
   std::size_t pending_count_ = 0;
   std::uint32_t frames_lost_seen_ = 0;
