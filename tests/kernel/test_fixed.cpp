@@ -195,6 +195,63 @@ TEST_F(FixedTest, ProductsMatchAnIndependentSignedReference) {
   }
 }
 
+// Sums, differences and negations of 64-bit storage against the exact value clamped, with the
+// overflow flag, under both policies (wrap keeps the low 64 bits and still raises the flag).
+TEST_F(FixedTest, SumsAndDifferencesMatchAClampedWideReference) {
+  using Q = Fixed<std::int64_t, 60>;
+  using QWrap = Fixed<std::int64_t, 60, sins::wrap>;
+  OperandSource source(0x5eed0007U);
+  for (int i = 0; i < 2'000'000; ++i) {
+    const std::int64_t a = source.next64();
+    const std::int64_t b = source.next64();
+    const I128 exact[3] = {static_cast<I128>(a) + b, static_cast<I128>(a) - b,
+                           -static_cast<I128>(a)};
+    for (int op = 0; op < 3; ++op) {
+      bool expect_overflow = false;
+      const std::int64_t expected = saturate64(exact[op], &expect_overflow);
+      sins::clear_fixed_status();
+      const Q got = op == 0   ? Q::from_raw(a) + Q::from_raw(b)
+                    : op == 1 ? Q::from_raw(a) - Q::from_raw(b)
+                              : -Q::from_raw(a);
+      ASSERT_EQ(got.raw(), expected) << "op " << op << " a=" << a << " b=" << b;
+      ASSERT_EQ(sins::fixed_status_raised(FixedStatus::overflow), expect_overflow)
+          << "op " << op << " a=" << a << " b=" << b;
+      sins::clear_fixed_status();
+      const QWrap wrapped = op == 0   ? QWrap::from_raw(a) + QWrap::from_raw(b)
+                            : op == 1 ? QWrap::from_raw(a) - QWrap::from_raw(b)
+                                      : -QWrap::from_raw(a);
+      ASSERT_EQ(wrapped.raw(), static_cast<std::int64_t>(
+                                   static_cast<std::uint64_t>(static_cast<NativeU128>(exact[op]))))
+          << "op " << op << " a=" << a << " b=" << b;
+      ASSERT_EQ(sins::fixed_status_raised(FixedStatus::overflow), expect_overflow);
+    }
+  }
+}
+
+// The same for 32-bit storage, against the exact value in 64 bits.
+TEST_F(FixedTest, Int32SumsAndDifferencesMatchAClampedWideReference) {
+  using Q = Fixed<std::int32_t, 16>;
+  OperandSource source(0x5eed0008U);
+  constexpr std::int64_t kMax = std::numeric_limits<std::int32_t>::max();
+  constexpr std::int64_t kMin = std::numeric_limits<std::int32_t>::min();
+  for (int i = 0; i < 2'000'000; ++i) {
+    // The high halves of the 64-bit operands: their near-limit cases stay near the 32-bit limits.
+    const auto a = static_cast<std::int32_t>(source.next64() >> 32);
+    const auto b = static_cast<std::int32_t>(source.next64() >> 32);
+    const std::int64_t exact[3] = {std::int64_t{a} + b, std::int64_t{a} - b, -std::int64_t{a}};
+    for (int op = 0; op < 3; ++op) {
+      sins::clear_fixed_status();
+      const Q got = op == 0   ? Q::from_raw(a) + Q::from_raw(b)
+                    : op == 1 ? Q::from_raw(a) - Q::from_raw(b)
+                              : -Q::from_raw(a);
+      const std::int64_t expected = std::clamp(exact[op], kMin, kMax);
+      ASSERT_EQ(got.raw(), expected) << "op " << op << " a=" << a << " b=" << b;
+      ASSERT_EQ(sins::fixed_status_raised(FixedStatus::overflow), expected != exact[op])
+          << "op " << op << " a=" << a << " b=" << b;
+    }
+  }
+}
+
 TEST_F(FixedTest, QuotientsMatchAnIndependentSignedReference) {
   OperandSource source(0x5eed0004U);
   for (int i = 0; i < 2'000'000; ++i) {

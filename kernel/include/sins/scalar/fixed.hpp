@@ -125,6 +125,18 @@ template <class S>
 // saturating path costs the same instructions as the normal one (constant cost per cycle).
 template <class U>
 [[nodiscard]] constexpr U select_bits(bool condition, U if_true, U if_false) {
+#if defined(__x86_64__)
+  // x86-64: a conditional move (CMOV). Both operands first pass through an empty asm statement,
+  // so they are computed into registers before the select: without it the compiler may move the
+  // work of one side (a saturation bound) behind a branch, whose cost then depends on the data.
+  // The cycle-cost tests check that it does not.
+  if constexpr (sizeof(U) == 4 || sizeof(U) == 8) {
+    if (!std::is_constant_evaluated()) {
+      asm("" : "+r"(if_true), "+r"(if_false));
+      return condition ? if_true : if_false;
+    }
+  }
+#endif
   const U mask = static_cast<U>(U{0} - static_cast<U>(condition));
   return static_cast<U>((if_true & mask) | (if_false & static_cast<U>(~mask)));
 }
@@ -194,7 +206,7 @@ template <class SR, class Overflow, class I>
   if constexpr (Overflow::saturates) {
     constexpr U kMaxPositive = static_cast<U>(std::numeric_limits<SR>::max());
     const U bound = static_cast<U>(static_cast<U>(q >> (sizeof(I) * 8U - 1U)) ^ kMaxPositive);
-    return static_cast<SR>(overflow ? bound : low);
+    return static_cast<SR>(select_bits(overflow, bound, low));
   } else {
     return static_cast<SR>(low);
   }
@@ -668,10 +680,17 @@ class Fixed {
     }
 #endif
     using U = detail::UnsignedOf<Storage>;
+#if defined(__x86_64__)
+    // The processor's overflow flag (OF): the same test as the sign test below.
+    Storage sum_raw{};
+    const bool overflow = __builtin_add_overflow(a.raw_, b.raw_, &sum_raw);
+    const auto sum = static_cast<U>(sum_raw);
+#else
     const U sum = static_cast<U>(static_cast<U>(a.raw_) + static_cast<U>(b.raw_));
     // Overflow iff both operands have the same sign and the sum's sign differs.
     const bool overflow = (((static_cast<U>(a.raw_) ^ sum) & (static_cast<U>(b.raw_) ^ sum)) >>
                            (total_bits - 1)) != 0U;
+#endif
     return checked(overflow, a.raw_ < 0, sum);
   }
 
@@ -684,11 +703,17 @@ class Fixed {
     }
 #endif
     using U = detail::UnsignedOf<Storage>;
+#if defined(__x86_64__)
+    Storage diff_raw{};
+    const bool overflow = __builtin_sub_overflow(a.raw_, b.raw_, &diff_raw);
+    const auto diff = static_cast<U>(diff_raw);
+#else
     const U diff = static_cast<U>(static_cast<U>(a.raw_) - static_cast<U>(b.raw_));
     // Overflow iff the operands have different signs and the difference's sign differs from a's.
     const bool overflow =
         (((static_cast<U>(a.raw_) ^ static_cast<U>(b.raw_)) & (static_cast<U>(a.raw_) ^ diff)) >>
          (total_bits - 1)) != 0U;
+#endif
     return checked(overflow, a.raw_ < 0, diff);
   }
 
