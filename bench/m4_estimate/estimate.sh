@@ -108,6 +108,9 @@ run_one() {
     echo "2 2 0" > "$work/$name.status"
     return
   fi
+  # The function symbols, for the instructions per function of the worst cycles.
+  symbols=$work/$name.symbols
+  "$nm" -S -C --defined-only "$elf" > "$symbols"
   image=$work/$name.stripped
   if ! "$objcopy" --strip-all "$elf" "$image" 2>/dev/null; then
     image=$elf
@@ -119,8 +122,8 @@ run_one() {
     SINS_QEMU_ICOUNT=8 SINS_QEMU_LOG=$trace "$run_qemu" "$image" > "$work/$name.out" ||
       qemu_status=$?
     # shellcheck disable=SC2086  # the tool options are words
-    "$tool" --begin "$begin" --end "$end" --firmware-output "$work/$name.out" $tool_options \
-      "$trace" > "$work/$name.estimate" || tool_status=$?
+    "$tool" --begin "$begin" --end "$end" --firmware-output "$work/$name.out" \
+      --symbols "$symbols" $tool_options "$trace" > "$work/$name.estimate" || tool_status=$?
   else
     fifo=$work/$name.fifo
     rm -f "$fifo"
@@ -129,8 +132,8 @@ run_one() {
     # only then, and does not wait forever if qemu never opens the FIFO.
     exec 3<>"$fifo"
     # shellcheck disable=SC2086
-    "$tool" --begin "$begin" --end "$end" --firmware-output "$work/$name.out" $tool_options \
-      "$fifo" > "$work/$name.estimate" 3>&- &
+    "$tool" --begin "$begin" --end "$end" --firmware-output "$work/$name.out" \
+      --symbols "$symbols" $tool_options "$fifo" > "$work/$name.estimate" 3>&- &
     tool_pid=$!
     SINS_QEMU_ICOUNT=8 SINS_QEMU_LOG=$fifo "$run_qemu" "$image" > "$work/$name.out" 3>&- ||
       qemu_status=$?
@@ -138,7 +141,7 @@ run_one() {
     wait "$tool_pid" || tool_status=$?
     rm -f "$fifo"
   fi
-  rm -f "$work/$name.stripped"
+  rm -f "$work/$name.stripped" "$symbols"
   echo "$qemu_status $tool_status $(elapsed "$t0" "$(now)")" > "$work/$name.status"
 }
 

@@ -177,8 +177,9 @@ struct Insn {
   std::uint16_t cycles = 1;
   std::uint16_t cycles_not_taken = 1;
   bool writes_pc = false;
-  bool always_taken = false;  // an unconditional direct branch
-  bool in_it_block = false;   // a non-branch instruction under an IT condition
+  bool always_taken = false;   // an unconditional direct branch
+  bool in_it_block = false;    // a non-branch instruction under an IT condition
+  std::uint32_t function = 0;  // index into Functions (0: no symbol covers the address)
 };
 
 struct Tb {
@@ -718,12 +719,134 @@ struct Region {
   std::uint64_t region_insns = 0;
   std::uint64_t io_reads = 0;
   bool span_ok = false;
+  std::vector<std::uint64_t> function_insns;  // the whole= span's instructions per function
+};
+
+// The firmware's functions (--symbols: `arm-none-eabi-nm -S -C --defined-only` of the ELF), for
+// the instructions per function of the worst cycles (--symbols). Names are shortened to the
+// function's qualified name, without template arguments, parameters and clone suffixes, so that
+// the copies of one function (its instantiations and clones) count together.
+class Functions {
+ public:
+  // Index 0 stands for an address that no function symbol covers.
+  Functions() : names_{"(no symbol)"} {}
+
+  bool load(const char* path) {
+    std::ifstream in(path);
+    if (!in) {
+      std::fprintf(stderr, "sins_m4_estimate: cannot open %s: %s\n", path, std::strerror(errno));
+      return false;
+    }
+    std::string line;
+    while (std::getline(in, line)) {
+      // ADDRESS SIZE TYPE NAME (NAME may contain spaces); symbols without a size are skipped.
+      const std::string_view v(line);
+      const std::size_t s1 = v.find(' ');
+      const std::size_t s2 = s1 == std::string_view::npos ? s1 : v.find(' ', s1 + 1);
+      const std::size_t s3 = s2 == std::string_view::npos ? s2 : v.find(' ', s2 + 1);
+      if (s3 == std::string_view::npos || s3 != s2 + 2)
+        continue;
+      const char type = v[s2 + 1];
+      if (type != 't' && type != 'T' && type != 'w' && type != 'W')
+        continue;
+      std::uint64_t addr = 0;
+      std::uint64_t size = 0;
+      if (!parse_hex(v.substr(0, s1), addr) || !parse_hex(v.substr(s1 + 1, s2 - s1 - 1), size) ||
+          size == 0)
+        continue;
+      const std::string name = short_name(v.substr(s3 + 1));
+      auto [it, fresh] = index_.try_emplace(name, static_cast<std::uint32_t>(names_.size()));
+      if (fresh)
+        names_.push_back(name);
+      const auto start = static_cast<std::uint32_t>(addr & ~1ULL);
+      ranges_.push_back({start, static_cast<std::uint32_t>(start + size), it->second});
+    }
+    std::sort(ranges_.begin(), ranges_.end(),
+              [](const Range& a, const Range& b) { return a.start < b.start; });
+    return true;
+  }
+
+  [[nodiscard]] std::uint32_t at(std::uint32_t addr) const {
+    auto it = std::upper_bound(ranges_.begin(), ranges_.end(), addr,
+                               [](std::uint32_t a, const Range& r) { return a < r.start; });
+    if (it == ranges_.begin())
+      return 0;
+    --it;
+    return addr < it->end ? it->function : 0;
+  }
+
+  [[nodiscard]] std::size_t size() const { return names_.size(); }
+  [[nodiscard]] bool empty() const { return ranges_.empty(); }
+  [[nodiscard]] const std::string& name(std::size_t k) const { return names_[k]; }
+
+  // "ns::Class<T>::f(args) [clone .constprop.0]" -> "ns::Class::f"; "operator<" and the like keep
+  // their own angle brackets and parentheses.
+  static std::string short_name(std::string_view full) {
+    const std::size_t clone = full.find(" [clone");
+    if (clone != std::string_view::npos)
+      full = full.substr(0, clone);
+    // "(anonymous namespace)" is a name, not a parameter list.
+    std::string text(full);
+    for (std::size_t at = text.find("(anonymous namespace)"); at != std::string::npos;
+         at = text.find("(anonymous namespace)"))
+      text.replace(at, std::strlen("(anonymous namespace)"), "{anonymous}");
+    full = text;
+    std::string out;
+    int angle = 0;
+    int paren = 0;
+    for (std::size_t k = 0; k < full.size(); ++k) {
+      const char c = full[k];
+      if (angle == 0 && paren == 0 && full.substr(k).starts_with("operator")) {
+        // The operator's own symbol: copied as it is, up to its parameter list.
+        std::size_t j = k + std::strlen("operator");
+        while (j < full.size() && full[j] != '(' && full[j] != '<')
+          ++j;
+        if (j < full.size() && (j == k + std::strlen("operator") || full[j - 1] == ' ')) {
+          // operator<, operator<<, operator() and so on: the symbol starts with it.
+          j += (full.substr(j).starts_with("()") || full.substr(j).starts_with("<<")) ? 2U : 1U;
+        }
+        out.append(full.substr(k, j - k));
+        k = j - 1;
+        continue;
+      }
+      if (c == '<') {
+        ++angle;
+      } else if (c == '>' && angle > 0) {
+        --angle;
+      } else if (c == '(') {
+        ++paren;
+      } else if (c == ')' && paren > 0) {
+        --paren;
+      } else if (angle == 0 && paren == 0) {
+        out += c;
+      }
+    }
+    // A return type in front ("void f", "Mat3 f"): keep the last word.
+    const std::size_t space = out.rfind(' ');
+    if (space != std::string::npos)
+      out.erase(0, space + 1);
+    return out;
+  }
+
+ private:
+  struct Range {
+    std::uint32_t start;
+    std::uint32_t end;
+    std::uint32_t function;
+  };
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, std::uint32_t> index_;
+  std::vector<Range> ranges_;
 };
 
 class TraceReader {
  public:
-  TraceReader(std::uint32_t begin, std::uint32_t end, Model model)
-      : begin_(begin), end_(end), model_(model) {}
+  TraceReader(std::uint32_t begin, std::uint32_t end, Model model, const Functions* functions)
+      : begin_(begin),
+        end_(end),
+        model_(model),
+        functions_(functions),
+        function_insns_(functions != nullptr ? functions->size() : 0U) {}
 
   void line(std::string_view s) {
     ++lines_;
@@ -822,6 +945,8 @@ class TraceReader {
     const std::string_view mnemonic = s.substr(at, mend - at);
     const std::string_view operands = trim(s.substr(mend));
     classify(in, mnemonic, operands, model_, pending_it_);
+    if (functions_ != nullptr)
+      in.function = functions_->at(in.addr);
     pending_.insns.push_back(in);
   }
 
@@ -904,6 +1029,7 @@ class TraceReader {
       first_io_.reset();
       last_io_.reset();
       io_reads_ = 0;
+      std::fill(function_insns_.begin(), function_insns_.end(), 0U);
     } else if (pc == end_ && active_) {
       close_region();
     }
@@ -955,6 +1081,10 @@ class TraceReader {
     if (tb == nullptr || !active_)
       return;
     const std::size_t executed = current_executed_;
+    if (!function_insns_.empty()) {
+      for (std::size_t k = 0; k < executed; ++k)
+        ++function_insns_[tb->insns[k].function];
+    }
     for (std::size_t k = 0; k < executed; ++k) {
       const Insn& in = tb->insns[k];
       if (in.writes_pc) {
@@ -982,9 +1112,12 @@ class TraceReader {
     if (current_io_ && executed == tb->insns.size() && executed > 0) {
       // A device access: the firmware's counter reads are the first and the last of a region.
       ++io_reads_;
-      if (!first_io_)
+      if (!first_io_) {
         first_io_ = counters_;
+        first_io_functions_ = function_insns_;
+      }
       last_io_ = counters_;
+      last_io_functions_ = function_insns_;
     }
   }
 
@@ -995,6 +1128,9 @@ class TraceReader {
     if (first_io_ && last_io_ && io_reads_ >= 2) {
       r.whole = last_io_->minus(*first_io_);
       r.span_ok = true;
+      r.function_insns.resize(function_insns_.size());
+      for (std::size_t k = 0; k < function_insns_.size(); ++k)
+        r.function_insns[k] = last_io_functions_[k] - first_io_functions_[k];
     } else {
       std::fprintf(stderr,
                    "sins_m4_estimate: region %zu has %llu counter reads; it needs two or more\n",
@@ -1016,6 +1152,10 @@ class TraceReader {
   std::uint32_t begin_;
   std::uint32_t end_;
   Model model_;
+  const Functions* functions_;
+  std::vector<std::uint64_t> function_insns_;  // per function, cumulative over the region
+  std::vector<std::uint64_t> first_io_functions_;
+  std::vector<std::uint64_t> last_io_functions_;
   std::unordered_map<std::uint64_t, Tb> tbs_;
   Tb pending_;
   int pending_it_ = 0;
@@ -1190,7 +1330,7 @@ void print_mix(const char* label, const Counters& c, const Model& m) {
   std::fprintf(stderr,
                "usage: sins_m4_estimate --begin ADDR --end ADDR [--firmware-output FILE] "
                "[--refill P] [--div D] [--it I] [--clock-mhz F] [--period-us T] [--regions] "
-               "LOG\n");
+               "[--symbols NM-OUTPUT] LOG\n");
   std::exit(2);
 }
 
@@ -1214,6 +1354,7 @@ int main(int argc, char** argv) {
   double period_us = 1000.0;
   bool print_regions = false;
   bool print_mnemonics = false;
+  const char* symbols = nullptr;
   for (int k = 1; k < argc; ++k) {
     const std::string_view a(argv[k]);
     auto value = [&]() -> const char* {
@@ -1241,6 +1382,8 @@ int main(int argc, char** argv) {
       print_regions = true;
     } else if (a == "--mnemonics") {
       print_mnemonics = true;
+    } else if (a == "--symbols") {
+      symbols = value();
     } else if (a == "--model") {
       print_model(model);
       return 0;
@@ -1255,7 +1398,10 @@ int main(int argc, char** argv) {
   if (!begin || !end || log == nullptr || clock_mhz <= 0.0)
     usage();
 
-  TraceReader reader(*begin, *end, model);
+  Functions functions;
+  if (symbols != nullptr && !functions.load(symbols))
+    return 1;
+  TraceReader reader(*begin, *end, model, functions.empty() ? nullptr : &functions);
   if (!read_log(log, reader))
     return 1;
   int rc = reader.errors() > 0 ? 1 : 0;
@@ -1408,6 +1554,25 @@ int main(int argc, char** argv) {
     label += '/';
     label += cycles[g.worst].arrival;
     print_mix(label.c_str(), regions[g.worst].whole, model);
+  }
+  // With --symbols: the instructions per function of each scheme's worst cycle by instructions,
+  // largest first; they add up to its whole= count.
+  for (const Group& g : groups) {
+    const Region& r = regions[g.worst_whole];
+    const CycleLine& c = cycles[g.worst_whole];
+    std::vector<std::pair<std::uint64_t, std::size_t>> list;
+    for (std::size_t k = 0; k < r.function_insns.size(); ++k) {
+      if (r.function_insns[k] > 0)
+        list.emplace_back(r.function_insns[k], k);
+    }
+    std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) {
+      return x.first != y.first ? x.first > y.first : x.second < y.second;
+    });
+    for (const auto& [count, k] : list) {
+      std::printf("profile %s %s case=%s/%s instructions=%llu function %s\n", g.preset.c_str(),
+                  g.scheme.c_str(), c.motion.c_str(), c.arrival.c_str(),
+                  static_cast<unsigned long long>(count), functions.name(k).c_str());
+    }
   }
   return rc;
 }

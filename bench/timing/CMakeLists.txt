@@ -48,3 +48,6 @@ add_custom_target(timing-doc
   USES_TERMINAL
   VERBATIM)
 add_dependencies(timing-doc sins_timing_report sins_cycle_cost sins_bench sins)
+if(TARGET sins_m4_estimate)
+  add_dependencies(timing-doc sins_m4_estimate)
+endif()

@@ -305,8 +305,16 @@ struct EstimateWorst {
   double headroom_p3_pct = 0.0;
 };
 
+// One function's instructions in a scheme's worst cycle (a `profile` line).
+struct ProfileRow {
+  std::string preset, scheme, motion, arrival;
+  std::uint64_t instructions = 0;
+  std::string function;
+};
+
 struct EstimateData {
   std::vector<std::string> model;  // the `model` lines, without "model "
+  std::vector<ProfileRow> profile;
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> cycles;  // key: instr, cycles
   std::vector<EstimateWorst> worst;
   std::vector<std::string> runs;  // the `run` lines
@@ -334,6 +342,8 @@ EstimateData parse_estimate(const std::string& path) {
       R"(cycles=([0-9]+) time_us=(-?[0-9.]+) headroom=(-?[0-9.]+)% \(of ([0-9.]+) us at )"
       R"(([0-9.]+) MHz; P=3: cycles=([0-9]+) time_us=(-?[0-9.]+) headroom=(-?[0-9.]+)%\)$)");
   static const std::regex check_re(R"(^check instructions equal whole= on ([0-9]+) of ([0-9]+) )");
+  static const std::regex profile_re(
+      R"(^profile (\S+) (\S+) case=([^/ ]+)/(\S+) instructions=([0-9]+) function (.+)$)");
   EstimateData e;
   const std::vector<std::string> lines = read_lines(path);
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -373,6 +383,13 @@ EstimateData parse_estimate(const std::string& path) {
       e.worst.push_back(x);
     } else if (starts_with(line, "run ")) {
       e.runs.push_back(line.substr(4));
+    } else if (starts_with(line, "profile ")) {
+      std::smatch m;
+      if (!std::regex_match(line, m, profile_re)) {
+        fail(fmt::format("{}: a profile line not understood: {}", where, line));
+      }
+      e.profile.push_back(
+          {m[1].str(), m[2].str(), m[3].str(), m[4].str(), std::stoull(m[5].str()), m[6].str()});
     } else {
       std::smatch m;
       if (std::regex_search(line, m, check_re)) {
@@ -1146,6 +1163,98 @@ void rt_section(std::string& o, const Inputs& in) {
        "is gone.\n";
 }
 
+// The instructions per function of each scheme's worst cycle on the Cortex-M4F, from the
+// estimate's trace and the firmware's symbols (bench/m4_estimate). Each column adds up to the
+// worst case's whole count, which is checked.
+void profile_section(std::string& o, const Inputs& in, const Axes& a) {
+  if (!in.estimate || in.estimate->profile.empty()) {
+    return;
+  }
+  const EstimateData& e = *in.estimate;
+  constexpr std::size_t kRows = 12;
+  o += "### Where the worst cycles' instructions go\n\n"
+       "The Cortex-M4F's worst cycle of each scheme by function, from the estimate's instruction "
+       "trace (below) and the firmware's symbol table: instructions executed inside each "
+       "function's code, with what the compiler inlined into it, so a callee that was inlined "
+       "counts in its caller. Template instantiations and compiler clones of one function count "
+       "together. The functions that take the most in any scheme are listed; each column adds up "
+       "to the worst case's whole count.\n\n";
+  for (const std::string& p : a.presets) {
+    std::map<std::string, std::map<std::string, std::uint64_t>> by_function;  // function, scheme
+    std::map<std::string, std::uint64_t> totals;
+    std::map<std::string, std::string> cases;
+    for (const ProfileRow& r : e.profile) {
+      if (r.preset != p) {
+        continue;
+      }
+      by_function[r.function][r.scheme] += r.instructions;
+      totals[r.scheme] += r.instructions;
+      cases[r.scheme] = r.motion + "/" + r.arrival;
+    }
+    if (totals.empty()) {
+      continue;
+    }
+    for (const std::string& s : a.schemes) {
+      const WorstLine& w = *in.m4.find_worst(p, s);
+      if (totals[s] != w.whole || cases[s] != w.motion + "/" + w.arrival) {
+        fail(
+            fmt::format("the profile of {} {} ({}, {} instructions) is not the worst case "
+                        "{}/{} of {} instructions",
+                        p, s, cases[s], totals[s], w.motion, w.arrival, w.whole));
+      }
+    }
+    std::vector<std::pair<std::uint64_t, std::string>> order;
+    for (const auto& [f, counts] : by_function) {
+      std::uint64_t most = 0;
+      for (const auto& [scheme, n] : counts) {
+        most = std::max(most, n);
+      }
+      order.emplace_back(most, f);
+    }
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+      return x.first != y.first ? x.first > y.first : x.second < y.second;
+    });
+    fmt::format_to(std::back_inserter(o), "#### {}\n\n| function |", p);
+    for (const std::string& s : a.schemes) {
+      fmt::format_to(std::back_inserter(o), " {} (`{}`) |", s, cases[s]);
+    }
+    o += "\n|---|";
+    for (std::size_t k = 0; k < a.schemes.size(); ++k) {
+      o += "---:|";
+    }
+    o += "\n";
+    std::map<std::string, std::uint64_t> rest;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const auto& counts = by_function[order[k].second];
+      if (k >= kRows) {
+        for (const auto& [scheme, n] : counts) {
+          rest[scheme] += n;
+        }
+        continue;
+      }
+      fmt::format_to(std::back_inserter(o), "| `{}` |", order[k].second);
+      for (const std::string& s : a.schemes) {
+        const auto it = counts.find(s);
+        fmt::format_to(std::back_inserter(o), " {} |",
+                       it == counts.end() ? std::string("-") : grouped(it->second));
+      }
+      o += "\n";
+    }
+    if (order.size() > kRows) {
+      fmt::format_to(std::back_inserter(o), "| {} other functions |", order.size() - kRows);
+      for (const std::string& s : a.schemes) {
+        fmt::format_to(std::back_inserter(o), " {} |", grouped(rest[s]));
+      }
+      o += "\n";
+    }
+    o += "| **whole cycle** |";
+    for (const std::string& s : a.schemes) {
+      fmt::format_to(std::back_inserter(o), " **{}** |", grouped(totals[s]));
+    }
+    o += "\n\n";
+  }
+}
+
 std::string page(const Inputs& in) {
   const Axes a = axes_of(in.host);
   check_complete(in.host, a);
@@ -1165,6 +1274,7 @@ std::string page(const Inputs& in) {
   method_section(o, in, a);
   counts_section(o, in, a);
   budget_section(o, in, a);
+  profile_section(o, in, a);
   estimate_section(o, in, a);
   bench_section(o, in);
   rt_section(o, in);
