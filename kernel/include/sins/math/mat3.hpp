@@ -155,9 +155,65 @@ template <Scalar T>
            detail::sum_of_products(a.m[0][2], v.v[0], a.m[1][2], v.v[1], a.m[2][2], v.v[2])}};
 }
 
+namespace detail {
+#if defined(__x86_64__) && defined(__SSE2__)
+// x86-64: A B with SSE2 vectors, the same operations in the same order as the scalar form,
+// (A_i0 B_0j + A_i1 B_1j) + A_i2 B_2j, one lane per column j, so the same bits, in fewer
+// instructions than the compiler's own vectorisation of the scalar form. binary64: columns 0 and
+// 1 as one pair, column 2 on its own; binary32: a row of B in one vector of four (the fourth lane
+// zero, its result unused).
+using DoublePair = double __attribute__((vector_size(16)));
+using FloatQuad = float __attribute__((vector_size(16)));
+
+[[nodiscard, gnu::always_inline]] inline Mat3<double> mat_mul_lanes(const Mat3<double>& a,
+                                                                    const Mat3<double>& b) {
+  DoublePair b_row[3];
+  for (std::size_t k = 0; k < 3; ++k) {
+    __builtin_memcpy(&b_row[k], &b.m[k][0], sizeof(DoublePair));
+  }
+  Mat3<double> c;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const DoublePair a0 = {a.m[i][0], a.m[i][0]};
+    const DoublePair a1 = {a.m[i][1], a.m[i][1]};
+    const DoublePair a2 = {a.m[i][2], a.m[i][2]};
+    const DoublePair c01 = (a0 * b_row[0] + a1 * b_row[1]) + a2 * b_row[2];
+    __builtin_memcpy(&c.m[i][0], &c01, sizeof(DoublePair));
+    c.m[i][2] = (a.m[i][0] * b.m[0][2] + a.m[i][1] * b.m[1][2]) + a.m[i][2] * b.m[2][2];
+  }
+  return c;
+}
+
+[[nodiscard, gnu::always_inline]] inline Mat3<float> mat_mul_lanes(const Mat3<float>& a,
+                                                                   const Mat3<float>& b) {
+  FloatQuad b_row[3];
+  for (std::size_t k = 0; k < 3; ++k) {
+    b_row[k] = FloatQuad{b.m[k][0], b.m[k][1], b.m[k][2], 0.0F};
+  }
+  Mat3<float> c;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const FloatQuad a0 = {a.m[i][0], a.m[i][0], a.m[i][0], a.m[i][0]};
+    const FloatQuad a1 = {a.m[i][1], a.m[i][1], a.m[i][1], a.m[i][1]};
+    const FloatQuad a2 = {a.m[i][2], a.m[i][2], a.m[i][2], a.m[i][2]};
+    const FloatQuad c_row = (a0 * b_row[0] + a1 * b_row[1]) + a2 * b_row[2];
+    c.m[i][0] = c_row[0];
+    c.m[i][1] = c_row[1];
+    c.m[i][2] = c_row[2];
+  }
+  return c;
+}
+#endif
+}  // namespace detail
+
 // A B: C_ij = (A_i0*B_0j + A_i1*B_1j) + A_i2*B_2j.
 template <Scalar T>
 [[nodiscard]] constexpr Mat3<T> operator*(const Mat3<T>& a, const Mat3<T>& b) {
+#if defined(__x86_64__) && defined(__SSE2__)
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::is_constant_evaluated()) {
+      return detail::mat_mul_lanes(a, b);
+    }
+  }
+#endif
   return detail::generate_mat3<T>([&](std::size_t i, std::size_t j) {
     return detail::sum_of_products(a.m[i][0], b.m[0][j], a.m[i][1], b.m[1][j], a.m[i][2],
                                    b.m[2][j]);
