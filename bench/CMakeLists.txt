@@ -19,6 +19,16 @@ target_include_directories(sins_cycle_cost PRIVATE
 target_include_directories(sins_cycle_cost SYSTEM PRIVATE ${SINS_VALGRIND_INCLUDE_DIR})
 target_link_libraries(sins_cycle_cost PRIVATE sins::kernel sins_warnings)
 
+# The same program optimised with -O3, as a Release build is: the compiler may turn a select into a
+# branch at one level and not at the other, so the constant step is checked at both.
+add_executable(sins_cycle_cost_o3 cycle_cost/host_main.cpp
+  ${PROJECT_SOURCE_DIR}/tests/golden/runner/io_hosted.cpp)
+target_include_directories(sins_cycle_cost_o3 PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/golden/runner ${CMAKE_CURRENT_SOURCE_DIR}/cycle_cost)
+target_include_directories(sins_cycle_cost_o3 SYSTEM PRIVATE ${SINS_VALGRIND_INCLUDE_DIR})
+target_link_libraries(sins_cycle_cost_o3 PRIVATE sins::kernel sins_warnings)
+target_compile_options(sins_cycle_cost_o3 PRIVATE -O3)
+
 if(SINS_BUILD_TESTS AND NOT SINS_SANITIZE)
   # The step executes the same number of instructions on every adversarial input, for every preset
   # and scheme (zero motion, maximum rates, pole, equator, high speed, saturating fixed point).
@@ -39,6 +49,15 @@ if(SINS_BUILD_TESTS AND NOT SINS_SANITIZE)
         -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}
         -P ${PROJECT_SOURCE_DIR}/tests/kernel/cycle_cost_host.cmake)
     set_tests_properties(cycle_cost.host.${preset} PROPERTIES LABELS timing TIMEOUT 300)
+    # At -O3: the same checks (its counts are other counts, within the same ceilings).
+    add_test(NAME cycle_cost.host.${preset}.O3
+      COMMAND ${CMAKE_COMMAND}
+        -DVALGRIND=${SINS_VALGRIND}
+        -DPROGRAM=$<TARGET_FILE:sins_cycle_cost_o3>
+        -DPRESET=${preset}
+        -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/o3
+        -P ${PROJECT_SOURCE_DIR}/tests/kernel/cycle_cost_host.cmake)
+    set_tests_properties(cycle_cost.host.${preset}.O3 PROPERTIES LABELS timing TIMEOUT 300)
   endforeach()
 endif()
 

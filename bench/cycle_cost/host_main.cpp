@@ -44,7 +44,9 @@ namespace {
 // The whole-cycle budgets of the Cortex-M4F (sins::cost::m4_budgets), reported for comparison,
 // and the x86-64 regression ceilings: the worst whole cycle of any scheme measured under
 // callgrind in the test preset's build (gcc 12, -O2), rounded up by about 5 %, so that the cost
-// can only come down. Another compiler or optimization level gives other counts.
+// can only come down. Another compiler or optimization level gives other counts; the -O3 build of
+// this program (sins_cycle_cost_o3, bench/CMakeLists.txt) is held to the same ceilings, which its
+// counts are within.
 constexpr sins::cost::Budget host_budgets[] = {
     {"f32", sins::cost::m4_budgets[0].whole_cycle, 9300U},
     {"f64", sins::cost::m4_budgets[1].whole_cycle, 9200U},

@@ -9,6 +9,7 @@ cmake_minimum_required(VERSION 3.25)
 #         -P cycle_cost_host.cmake
 set(schemes seed compensated compensated-rates)
 # The program reads callgrind's part files (OUT.1, OUT.2, ...) and removes them; OUT is the last.
+file(MAKE_DIRECTORY ${OUTPUT_DIR})
 set(out ${OUTPUT_DIR}/cycle_cost.${PRESET}.callgrind.out)
 execute_process(
   COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${out}
