@@ -11,22 +11,17 @@ target_include_directories(sins_step_cost SYSTEM PRIVATE ${SINS_VALGRIND_INCLUDE
 target_link_libraries(sins_step_cost PRIVATE sins::kernel sins_warnings)
 
 # Instruction counts of the on-board cycle per stage on the adversarial cases of
-# cycle_cost/cycle_cost.hpp, under callgrind (cycle_cost/host_main.cpp).
-add_executable(sins_cycle_cost cycle_cost/host_main.cpp
-  ${PROJECT_SOURCE_DIR}/tests/golden/runner/io_hosted.cpp)
-target_include_directories(sins_cycle_cost PRIVATE
-  ${PROJECT_SOURCE_DIR}/tests/golden/runner ${CMAKE_CURRENT_SOURCE_DIR}/cycle_cost)
-target_include_directories(sins_cycle_cost SYSTEM PRIVATE ${SINS_VALGRIND_INCLUDE_DIR})
-target_link_libraries(sins_cycle_cost PRIVATE sins::kernel sins_warnings)
-
-# The same program optimised with -O3, as a Release build is: the compiler may turn a select into a
+# cycle_cost/cycle_cost.hpp, under callgrind (cycle_cost/host_main.cpp). sins_cycle_cost_o3 is the
+# same program optimised with -O3, as a Release build is: the compiler may turn a select into a
 # branch at one level and not at the other, so the constant step is checked at both.
-add_executable(sins_cycle_cost_o3 cycle_cost/host_main.cpp
-  ${PROJECT_SOURCE_DIR}/tests/golden/runner/io_hosted.cpp)
-target_include_directories(sins_cycle_cost_o3 PRIVATE
-  ${PROJECT_SOURCE_DIR}/tests/golden/runner ${CMAKE_CURRENT_SOURCE_DIR}/cycle_cost)
-target_include_directories(sins_cycle_cost_o3 SYSTEM PRIVATE ${SINS_VALGRIND_INCLUDE_DIR})
-target_link_libraries(sins_cycle_cost_o3 PRIVATE sins::kernel sins_warnings)
+foreach(program IN ITEMS sins_cycle_cost sins_cycle_cost_o3)
+  add_executable(${program} cycle_cost/host_main.cpp
+    ${PROJECT_SOURCE_DIR}/tests/golden/runner/io_hosted.cpp)
+  target_include_directories(${program} PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/golden/runner ${CMAKE_CURRENT_SOURCE_DIR}/cycle_cost)
+  target_include_directories(${program} SYSTEM PRIVATE ${SINS_VALGRIND_INCLUDE_DIR})
+  target_link_libraries(${program} PRIVATE sins::kernel sins_warnings)
+endforeach()
 target_compile_options(sins_cycle_cost_o3 PRIVATE -O3)
 
 if(SINS_BUILD_TESTS AND NOT SINS_SANITIZE)
