@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "sins/math/common.hpp"
@@ -655,6 +656,70 @@ TEST(Rotation, HorizontalSmallRotationMatchesTheGeneralOne) {
   check_horizontal_rotation_matches_general<double>();
   check_horizontal_rotation_matches_general<float>();
   check_horizontal_rotation_matches_general<sins::Fixed<std::int64_t, 60>>();
+}
+
+// The increment form is the matrix minus the identity: its off-diagonal elements have the same
+// bits, and each diagonal element is the small quantity whose difference from 1 the matrix holds
+// (exactly so, or within the rounding of 1 - q, half an ulp of 1).
+template <class D>
+void check_horizontal_rotation_increment() {
+  std::uint64_t state = 0x9e3779b97f4a7c15ULL;
+  const auto uniform = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5) * 2e-4;
+  };
+  using Bits = std::conditional_t<sizeof(D) == 8, std::uint64_t, std::uint32_t>;
+  constexpr double half_ulp_of_one = std::numeric_limits<D>::epsilon() / 2.0;
+  for (int i = 0; i < 1000; ++i) {
+    const auto x = static_cast<D>(uniform());
+    const auto y = static_cast<D>(uniform());
+    const Mat3<D> m = sins::math::small_horizontal_rotation_matrix<D>(x, y);
+    const Mat3<D> inc = sins::math::small_horizontal_rotation_increment<D>(x, y);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        if (r != c) {
+          EXPECT_EQ(std::bit_cast<Bits>(m.m[r][c]), std::bit_cast<Bits>(inc.m[r][c]))
+              << i << " " << r << " " << c;
+        } else {
+          EXPECT_LT(inc.m[r][c], D{0}) << i << " " << r;
+          EXPECT_NEAR(static_cast<double>(m.m[r][c]), 1.0 + static_cast<double>(inc.m[r][c]),
+                      half_ulp_of_one)
+              << i << " " << r;
+        }
+      }
+    }
+  }
+}
+
+TEST(Rotation, HorizontalSmallRotationIncrementIsTheMatrixMinusIdentity) {
+  check_horizontal_rotation_increment<double>();
+  check_horizontal_rotation_increment<float>();
+}
+
+// add_compensated: a million increments of 3e-8 (the per-step C_NE increment at 200 m/s) on 0.7
+// stay within an ulp of the exact sum, where the plain sum in binary32 loses all of them (each is
+// below half an ulp of 0.7) and in binary64 drifts coherently.
+template <class T>
+void check_compensated_sum(double plain_error_at_least) {
+  constexpr int kSteps = 1'000'000;
+  const auto increment = static_cast<T>(3e-8);
+  T compensated = static_cast<T>(0.7);
+  T residual{};
+  T plain = compensated;
+  for (int i = 0; i < kSteps; ++i) {
+    sins::math::add_compensated(compensated, increment, residual);
+    plain = plain + increment;
+  }
+  const double exact = static_cast<double>(static_cast<T>(0.7)) +
+                       static_cast<double>(increment) * static_cast<double>(kSteps);
+  const double ulp = static_cast<double>(std::numeric_limits<T>::epsilon());
+  EXPECT_LE(std::abs(static_cast<double>(compensated) - exact), ulp);
+  EXPECT_GE(std::abs(static_cast<double>(plain) - exact), plain_error_at_least);
+}
+
+TEST(CompensatedSum, CarriesTheRoundingOfSmallIncrements) {
+  check_compensated_sum<float>(0.029);  // plain: 0.7 unchanged, 0.03 short
+  check_compensated_sum<double>(1e-12);
 }
 
 }  // namespace

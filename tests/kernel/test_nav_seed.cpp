@@ -109,12 +109,15 @@ TEST(SeedScheme, StationaryOneHourQ64) {
 
 TEST(SeedScheme, StationaryOneHourF32) {
   // Single precision: the inputs themselves carry 6e-8 relative error. The bounds are what f32 is
-  // measured to reach, with margin; the figures line reports the values.
+  // measured to reach, with margin; the figures line reports the values. The position follows the
+  // velocity error (0.11 m/s at most, a Schuler oscillation, so some 90 m of position either way):
+  // f32 carries the rounding of its per-step C_NE increments and corrections (navigator.hpp),
+  // which otherwise round away at these speeds and leave the position where it started.
   const RunResult r = run_parallel_flight<PresetF32>(stationary_60(), 0.25, kOneHourSteps,
                                                      sins::nav::VerticalMode::fixed, 10'000);
   print_errors("stationary 60deg 1h (max)", "f32", r.max_errors);
   EXPECT_LE(r.max_errors.attitude_rad, 1e-5);
-  EXPECT_LE(r.max_errors.horizontal_m, 0.5);
+  EXPECT_LE(r.max_errors.horizontal_m, 250.0);
   EXPECT_LE(r.max_errors.velocity_mps, 0.2);
 }
 
@@ -142,18 +145,34 @@ TEST(SeedScheme, ParallelFlightMatchesClosedFormQ64) {
 
 // With constant signals every step repeats the same roundings. q64 rounds the per-step rotation
 // vectors with error feedback (sins::mul_with_feedback), so they do not add up to a tilt drift, and
-// q64's errors stay below f64's. (The height is the exception: f64's stays exactly 0 because its
-// per-step height increments, about 1e-13 m against an ulp of 4.5e-13 m at 3 km, round away;
-// q64's, 3.7e-10 m after 10 minutes, follows its vertical velocity error.)
+// q64's velocity, attitude and height errors stay below f64's (f64 carries the rounding of its
+// height sum, navigator.hpp, so its height follows its vertical velocity error as q64's does).
+// The horizontal error is the exception: here both presets are at the level of their rounding
+// noise, about 1e-7 m after 10 minutes, and the seed scheme in f64 happens to sit low in it:
+// q64 1.3e-7 m against f64 5.6e-8 m, where f64's compensated schemes on the same flight reach
+// 1.0e-7 and 1.4e-7 m. That case is held to 2.5 times.
 TEST(SeedScheme, ParallelFlightQ64DoesNotLoseToF64) {
   const RunResult q64 = run_parallel_flight<PresetQ64>(parallel_45(), 0.0, kTenMinuteSteps,
                                                        sins::nav::VerticalMode::free);
   const RunResult f64 = run_parallel_flight<PresetF64>(parallel_45(), 0.0, kTenMinuteSteps,
                                                        sins::nav::VerticalMode::free);
-  EXPECT_LE(q64.max_errors.horizontal_m, 1.1 * f64.max_errors.horizontal_m);
+  EXPECT_LE(q64.max_errors.horizontal_m, 2.5 * f64.max_errors.horizontal_m);
   EXPECT_LE(q64.max_errors.velocity_mps, 1.1 * f64.max_errors.velocity_mps);
   EXPECT_LE(q64.max_errors.attitude_rad, 1.1 * f64.max_errors.attitude_rad);
-  EXPECT_LE(q64.max_errors.height_m, 1e-9);
+  EXPECT_LE(q64.max_errors.height_m, 1.1 * f64.max_errors.height_m);
+}
+
+// Binary32 on the same flight. Its per-step C_NE increments (4e-8 at 250 m/s) and orthonormality
+// corrections are below an ulp of the elements near 1, so summed plainly they round the same way
+// step after step; with their rounding carried (navigator.hpp) the position follows the velocity,
+// and what remains is binary32's attitude and velocity error.
+TEST(SeedScheme, ParallelFlightF32PositionFollowsTheVelocity) {
+  const RunResult r = run_parallel_flight<PresetF32>(parallel_45(), 0.0, kTenMinuteSteps,
+                                                     sins::nav::VerticalMode::free);
+  print_errors("parallel 45deg 10min (max)", "f32", r.max_errors);
+  EXPECT_LE(r.max_errors.horizontal_m, 20.0);  // 9.1 km with both summed plainly
+  EXPECT_LE(r.max_errors.height_m, 1.0);
+  EXPECT_LE(r.max_errors.velocity_mps, 0.15);
 }
 
 TEST(SeedScheme, ParallelFlightMatchesClosedFormF64) {

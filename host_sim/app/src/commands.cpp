@@ -562,10 +562,10 @@ void table_command(const TableOptions& options) {
   md +=
       "\nReading the table: `attitude` is the angle between the navigated and the true body "
       "attitude and\nstays meaningful at a pole, where heading is undefined (polar_crossing). "
-      "`f32` holds C_NE in\nsingle precision: at low speed its per-step position increments "
-      "(about 1e-11 of an element\nnear 1 for 0.1 m/s) fall below its rounding, so a slow "
-      "carrier's position does not move.\n`status` is `saturated` when a fixed-point value "
-      "saturated during the run.\n";
+      "`f32` adds its per-step\nC_NE and height increments with their rounding carried "
+      "(compensated summation), so that\nits position moves with its velocity at any speed; "
+      "its larger errors are those of binary32\nattitude and velocity arithmetic. `status` is "
+      "`saturated` when a fixed-point value saturated\nduring the run.\n";
   std::ofstream out = open_output(options.markdown);
   out << md;
   close_output(out, options.markdown);

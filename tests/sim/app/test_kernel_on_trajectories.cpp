@@ -208,12 +208,9 @@ TEST(KernelOnTrajectories, TenMinuteManeuveringFlightSeedScheme) {
 
 // The fixed-point preset against double on every motion kind, seed scheme, 1 kHz, exact signals.
 // Velocity and attitude errors are the scheme's truncation error in both presets and agree to a
-// few digits. The horizontal errors differ: f64 adds a coherent rounding drift of C_NE (its
-// per-step increments of 3e-8 are rounded to 1.1e-16 against elements near 1, a relative error
-// of 4e-9, 7e-7 m/s at 200 m/s), which q64 (LSB 8.7e-19) does not have; on the hold it is all of
-// f64's 5e-6 m against q64's 3e-9 m. In the turn the drift happens to cancel part of the
-// truncation error, and q64's error (the truncation alone) is 1.33 times f64's: that case is
-// held to 1.5 times.
+// few digits. The horizontal errors are the truncation error too, now that f64 carries the
+// rounding of its per-step C_NE increments (navigator.hpp; without that, f64 added a coherent
+// drift of 5e-6 m on the hold, which on the turn happened to cancel part of the truncation error).
 TEST(KernelOnTrajectories, Q64DoesNotLoseToF64) {
   for (const Flight& f : one_flight_per_kind()) {
     const Trajectory trajectory(f.start, f.motions, f.duration_s);
@@ -228,7 +225,7 @@ TEST(KernelOnTrajectories, Q64DoesNotLoseToF64) {
         "attitude %.3e / %.3e rad\n",
         f.name.c_str(), f64.horizontal_m, q64.horizontal_m, f64.velocity_mps, q64.velocity_mps,
         f64.attitude_rad, q64.attitude_rad);
-    EXPECT_LE(q64.horizontal_m, (f.name == "turn" ? 1.5 : 1.1) * f64.horizontal_m) << f.name;
+    EXPECT_LE(q64.horizontal_m, 1.1 * f64.horizontal_m) << f.name;
     EXPECT_LE(q64.velocity_mps, 1.1 * f64.velocity_mps) << f.name;
     EXPECT_LE(q64.attitude_rad, 1.1 * f64.attitude_rad) << f.name;
   }

@@ -276,8 +276,11 @@ template <Scalar T>
 // point this is bit for bit C - 1/2 (R C) with R = C C^T - I, since halving is exact.
 // Straight-line code: no branches, the same operations on every call. An exactly orthonormal C
 // whose products are exact (identity, signed permutations) gives H = 0 and is returned unchanged.
+//
+// orthonormality_correction(C) is H C, which orthonormalize_step subtracts; it is for a caller that
+// subtracts it with its rounding carried (math::add_compensated).
 template <Scalar T>
-[[nodiscard]] constexpr Mat3<T> orthonormalize_step(const Mat3<T>& c) {
+[[nodiscard]] constexpr Mat3<T> orthonormality_correction(const Mat3<T>& c) {
   constexpr T half = lit<T>("0.5");
   // 1/2 (C C^T - I) is symmetric: its six distinct elements are the halved row dot products, and
   // the lower triangle is mirrored.
@@ -291,7 +294,12 @@ template <Scalar T>
   const Mat3<T> half_residual{{{half_row_dot(0U, 0U) - half, h01, h02},
                                {h01, half_row_dot(1U, 1U) - half, h12},
                                {h02, h12, half_row_dot(2U, 2U) - half}}};
-  const Mat3<T> correction = half_residual * c;
+  return half_residual * c;
+}
+
+template <Scalar T>
+[[nodiscard]] constexpr Mat3<T> orthonormalize_step(const Mat3<T>& c) {
+  const Mat3<T> correction = orthonormality_correction(c);
   return detail::generate_mat3<T>(
       [&](std::size_t i, std::size_t j) { return c.m[i][j] - correction.m[i][j]; });
 }

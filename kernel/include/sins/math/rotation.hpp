@@ -105,4 +105,23 @@ template <class D, class A>
   return {{{one - b * yy, bxy, ay}, {bxy, one - b * xx, -ax}, {-ay, ax, one - b * phi_sq}}};
 }
 
+// small_horizontal_rotation_matrix minus the identity, each diagonal element formed as the small
+// quantity it is (-b y^2, not (1 - b y^2) - 1):
+//   [[-b y^2, b x y, a y], [b x y, -b x^2, -a x], [-a y, a x, -b (x^2 + y^2)]].
+// For an update C + C (exp(phi^) - I) whose sum keeps its rounding (add_compensated).
+template <class D, class A>
+[[nodiscard]] constexpr Mat3<D> small_horizontal_rotation_increment(A phi_x_rad, A phi_y_rad) {
+  const D x = scalar_cast<D>(phi_x_rad);
+  const D y = scalar_cast<D>(phi_y_rad);
+  const D xx = x * x;
+  const D yy = y * y;
+  const D phi_sq = xx + yy;
+  const D a = lit<D>("1") - phi_sq * lit<D>("0.1666666666666666666666666666666666667");
+  const D b = lit<D>("0.5") - phi_sq * lit<D>("0.04166666666666666666666666666666666667");
+  const D bxy = b * (x * y);
+  const D ax = a * x;
+  const D ay = a * y;
+  return {{{-(b * yy), bxy, ay}, {bxy, -(b * xx), -ax}, {-ay, ax, -(b * phi_sq)}}};
+}
+
 }  // namespace sins::math

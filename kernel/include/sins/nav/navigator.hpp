@@ -13,8 +13,10 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "sins/earth/wgs84.hpp"
+#include "sins/math/common.hpp"
 #include "sins/math/mat3.hpp"
 #include "sins/math/mixed.hpp"
 #include "sins/math/rotation.hpp"
@@ -128,6 +130,8 @@ class Navigator {
     fixed_height_m_ = initial.h_m;
     external_height_m_ = initial.h_m;
     vertical_error_mps2_ = typename P::accel{};
+    c_ne_residual_ = math::Mat3<typename P::dcm>{};
+    h_residual_m_ = typename P::height{};
     loop_ = vertical_loop<P>(lit<typename P::dcm>("0.01"), tau_s);  // T = 100 s
     reciprocals_ = earth::exact_reciprocals<P>(state_.c_ne.m[2][2], state_.h_m);
     const AdamsTerms<P> t = adams_terms(state_, reciprocals_);
@@ -176,18 +180,46 @@ class Navigator {
     state_.v_n_mps = (state_.v_n_mps + dv_bn) + dv_gc;
 
     // C_NE,m = C_NE,m-1 exp(phi_EN^), phi_EN = 1/2 (3 omega_EN,m-1 - omega_EN,m-2) tau  (eq. 11)
-    // (omega_EN has no vertical component, so neither has phi_EN.)
+    // (omega_EN has no vertical component, so neither has phi_EN. Fixed point rounds it with error
+    // feedback, as phi_IN.)
     using Rate = typename P::rate;
     const auto adams_en = [&](int i) {
       const Rate x = now.omega_en_n.v[i];
-      return sins::mul<Ang>(((x + x) + x) - adams_.omega_en_n_prev2.v[i], half_tau_s_);
+      return sins::mul_with_feedback<Ang>(((x + x) + x) - adams_.omega_en_n_prev2.v[i], half_tau_s_,
+                                          phi_en_residual_[i]);
     };
-    state_.c_ne = state_.c_ne * math::small_horizontal_rotation_matrix<D>(adams_en(0), adams_en(1));
+    // Floating point adds the increment C_NE,m-1 (exp(phi_EN^) - I) to each element with the sum's
+    // rounding carried to the next step (math::add_compensated): the increments, 3e-8 per step at
+    // 200 m/s, are a few ulp of the elements near 1, and the product with exp(phi_EN^) rounds them
+    // the same way step after step (binary64: a drift of 5e-6 m in a minute of straight flight).
+    // Fixed point's LSB is absolute and its sums are exact: there the product as written.
+    if constexpr (std::is_floating_point_v<D>) {
+      const math::Mat3<D> dc_ne =
+          state_.c_ne * math::small_horizontal_rotation_increment<D>(adams_en(0), adams_en(1));
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          math::add_compensated(state_.c_ne.m[i][j], dc_ne.m[i][j], c_ne_residual_.m[i][j]);
+        }
+      }
+    } else {
+      state_.c_ne =
+          state_.c_ne * math::small_horizontal_rotation_matrix<D>(adams_en(0), adams_en(1));
+    }
 
     // H_m = H_m-1 + 1/2 (V_U,m-1 + V_U,m) tau                            (seed eq. 15)
+    // (Floating point carries the rounding of the sum, as for C_NE: at 3 km a binary64 ulp is
+    // 4.5e-13 m, a binary32 ulp 2.4e-4 m, against 1e-4 m per step at 0.1 m/s.)
+    const auto advance_height = [&](H increment_m) {
+      if constexpr (std::is_floating_point_v<H>) {
+        math::add_compensated(state_.h_m, increment_m, h_residual_m_);
+      } else {
+        state_.h_m = state_.h_m + increment_m;
+      }
+    };
     if (mode_ == VerticalMode::fixed) {
       state_.v_n_mps.v[2] = V{};
       state_.h_m = fixed_height_m_;
+      h_residual_m_ = H{};
     } else if (mode_ == VerticalMode::damped) {
       // The third-order loop on dh = H_{m-1} - H_ext (VerticalLoop).
       using A = typename P::accel;
@@ -196,10 +228,10 @@ class Navigator {
           state_.v_n_mps.v[2] - (sins::mul<V>(loop_.k2_tau, dh) +
                                  sins::mul<V>(vertical_error_mps2_, half_tau_s_ + half_tau_s_));
       vertical_error_mps2_ = vertical_error_mps2_ + sins::mul<A>(loop_.k3_tau, dh);
-      state_.h_m = (state_.h_m + sins::mul<H>(v_up_prev + state_.v_n_mps.v[2], half_tau_s_)) -
-                   sins::mul<H>(loop_.k1_tau, dh);
+      advance_height(sins::mul<H>(v_up_prev + state_.v_n_mps.v[2], half_tau_s_) -
+                     sins::mul<H>(loop_.k1_tau, dh));
     } else {
-      state_.h_m = state_.h_m + sins::mul<H>(v_up_prev + state_.v_n_mps.v[2], half_tau_s_);
+      advance_height(sins::mul<H>(v_up_prev + state_.v_n_mps.v[2], half_tau_s_));
     }
 
     // Keep both matrices orthonormal with first-order corrections on a fixed schedule, the same
@@ -208,13 +240,30 @@ class Navigator {
     // per-step attitude increments of a slow carrier are of the order of the rounding itself, and
     // correcting C_BN only every other step lets that rounding drift (60 times the attitude error
     // over an hour standing still).
+    // Where both are corrected every step (binary32), C_NE's correction is subtracted with its
+    // rounding carried, in the residual of C_NE's increments: the corrections are below an ulp
+    // too, and rounded plainly they moved binary32's position by 555 m on the 10-minute parallel
+    // flight of tests/kernel/test_nav_seed.cpp (14 m carried). C_BN's correction is subtracted
+    // plainly: C_BN's own update is a product and keeps no residual, and a residual for its
+    // corrections alone made binary32's attitude at rest 500 times worse. (In binary64 the same
+    // carry changes the position by 1e-8 m and is left out: corrected in turn, each step costs
+    // the same with the plain form.)
     if constexpr (P::orthonormalize_in_turn) {
       math::Mat3<D>& corrected = orthonormalize_c_bn_next_ ? state_.c_bn : state_.c_ne;
       corrected = math::orthonormalize_step(corrected);
       orthonormalize_c_bn_next_ = !orthonormalize_c_bn_next_;
     } else {
       state_.c_bn = math::orthonormalize_step(state_.c_bn);
-      state_.c_ne = math::orthonormalize_step(state_.c_ne);
+      if constexpr (std::is_floating_point_v<D>) {
+        const math::Mat3<D> correction = math::orthonormality_correction(state_.c_ne);
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) {
+            math::add_compensated(state_.c_ne.m[i][j], -correction.m[i][j], c_ne_residual_.m[i][j]);
+          }
+        }
+      } else {
+        state_.c_ne = math::orthonormalize_step(state_.c_ne);
+      }
     }
 
     adams_ = {now.omega_in_n, now.omega_en_n, now.vdot_gc};
@@ -267,7 +316,10 @@ class Navigator {
   typename P::height external_height_m_{};
   typename P::accel vertical_error_mps2_{};
   VerticalLoop<P> loop_{};
-  RoundingResidual phi_in_residual_[3]{};  // error feedback of phi_IN (fixed point)
+  RoundingResidual phi_in_residual_[3]{};        // error feedback of phi_IN (fixed point)
+  RoundingResidual phi_en_residual_[2]{};        // error feedback of phi_EN (fixed point)
+  math::Mat3<typename P::dcm> c_ne_residual_{};  // carried rounding of C_NE (floating point)
+  typename P::height h_residual_m_{};            // carried rounding of H (floating point)
   VerticalMode mode_ = VerticalMode::free;
   bool orthonormalize_c_bn_next_ = true;
   std::uint32_t status_ = 0U;
