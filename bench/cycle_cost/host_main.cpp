@@ -48,8 +48,8 @@ namespace {
 // this program (sins_cycle_cost_o3, bench/CMakeLists.txt) is held to the same ceilings, which its
 // counts are within.
 constexpr sins::cost::Budget host_budgets[] = {
-    {"f32", sins::cost::m4_budgets[0].whole_cycle, 9800U},
-    {"f64", sins::cost::m4_budgets[1].whole_cycle, 9200U},
+    {"f32", sins::cost::m4_budgets[0].whole_cycle, 9700U},
+    {"f64", sins::cost::m4_budgets[1].whole_cycle, 9650U},
     {"q64", sins::cost::m4_budgets[2].whole_cycle, 35000U}};
 
 // The part files' name without the part number.

@@ -17,9 +17,11 @@
 // transpose(A) * B, A * transpose(B) and transpose(A) * v.
 #pragma once
 
+#include <concepts>
 #include <cstddef>
 #include <type_traits>
 
+#include "sins/math/common.hpp"
 #include "sins/math/vec3.hpp"
 #include "sins/scalar/traits.hpp"
 
@@ -61,6 +63,23 @@ requires(!std::is_floating_point_v<T>) [[nodiscard]] constexpr Mat3<T> generate_
 }
 
 }  // namespace detail
+
+// sum += increment element by element, the rounding of each element's sum carried in residual
+// (add_compensated, common.hpp). Worked on copies, so that the compiler keeps the nine sums in
+// registers instead of storing and reloading each element of the caller's matrices.
+template <std::floating_point T>
+[[gnu::always_inline]] constexpr void add_compensated(Mat3<T>& sum, const Mat3<T>& increment,
+                                                      Mat3<T>& residual) {
+  Mat3<T> s = sum;
+  Mat3<T> r = residual;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      add_compensated(s.m[i][j], increment.m[i][j], r.m[i][j]);
+    }
+  }
+  sum = s;
+  residual = r;
+}
 
 // A == B: every element compares equal.
 template <Scalar T>
@@ -205,15 +224,25 @@ using FloatQuad = float __attribute__((vector_size(16)));
 }  // namespace detail
 
 // A B: C_ij = (A_i0*B_0j + A_i1*B_1j) + A_i2*B_2j.
+#if defined(__x86_64__) && defined(__SSE2__)
+// x86-64, binary32 and binary64: the product in SSE2 lanes (detail::mat_mul_lanes), always
+// inlined, so that the navigation step holds its products itself instead of calling one copy
+// and passing each result through memory (bench/sins_bench, step: f64/seed 88-92 -> 77-80 ns).
+template <Scalar T>
+requires std::is_floating_point_v<T>
+[[nodiscard, gnu::always_inline]] constexpr Mat3<T> operator*(const Mat3<T>& a, const Mat3<T>& b) {
+  if (!std::is_constant_evaluated()) {
+    return detail::mat_mul_lanes(a, b);
+  }
+  return detail::generate_mat3<T>([&](std::size_t i, std::size_t j) {
+    return detail::sum_of_products(a.m[i][0], b.m[0][j], a.m[i][1], b.m[1][j], a.m[i][2],
+                                   b.m[2][j]);
+  });
+}
+#endif
+
 template <Scalar T>
 [[nodiscard]] constexpr Mat3<T> operator*(const Mat3<T>& a, const Mat3<T>& b) {
-#if defined(__x86_64__) && defined(__SSE2__)
-  if constexpr (std::is_floating_point_v<T>) {
-    if (!std::is_constant_evaluated()) {
-      return detail::mat_mul_lanes(a, b);
-    }
-  }
-#endif
   return detail::generate_mat3<T>([&](std::size_t i, std::size_t j) {
     return detail::sum_of_products(a.m[i][0], b.m[0][j], a.m[i][1], b.m[1][j], a.m[i][2],
                                    b.m[2][j]);

@@ -194,13 +194,14 @@ class Navigator {
     // the same way step after step (binary64: a drift of 5e-6 m in a minute of straight flight).
     // Fixed point's LSB is absolute and its sums are exact: there the product as written.
     if constexpr (std::is_floating_point_v<D>) {
-      const math::Mat3<D> dc_ne =
+      math::Mat3<D> dc_ne =
           state_.c_ne * math::small_horizontal_rotation_increment<D>(adams_en(0), adams_en(1));
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          math::add_compensated(state_.c_ne.m[i][j], dc_ne.m[i][j], c_ne_residual_.m[i][j]);
-        }
+      if constexpr (!P::orthonormalize_in_turn) {
+        // Corrected every step (below): C_NE,m-1's orthonormality correction joins the increment,
+        // so that one carried sum takes both.
+        dc_ne = dc_ne - math::orthonormality_correction(state_.c_ne);
       }
+      math::add_compensated(state_.c_ne, dc_ne, c_ne_residual_);
     } else {
       state_.c_ne =
           state_.c_ne * math::small_horizontal_rotation_matrix<D>(adams_en(0), adams_en(1));
@@ -240,28 +241,21 @@ class Navigator {
     // per-step attitude increments of a slow carrier are of the order of the rounding itself, and
     // correcting C_BN only every other step lets that rounding drift (60 times the attitude error
     // over an hour standing still).
-    // Where both are corrected every step (binary32), C_NE's correction is subtracted with its
-    // rounding carried, in the residual of C_NE's increments: the corrections are below an ulp
-    // too, and rounded plainly they moved binary32's position by 555 m on the 10-minute parallel
-    // flight of tests/kernel/test_nav_seed.cpp (14 m carried). C_BN's correction is subtracted
-    // plainly: C_BN's own update is a product and keeps no residual, and a residual for its
-    // corrections alone made binary32's attitude at rest 500 times worse. (In binary64 the same
-    // carry changes the position by 1e-8 m and is left out: corrected in turn, each step costs
-    // the same with the plain form.)
+    // Where both are corrected every step (binary32), C_NE's correction has already been added
+    // with its increment, its rounding carried (above): the corrections are below an ulp too, and
+    // subtracted plainly they moved binary32's position by 555 m on the 10-minute parallel flight
+    // of tests/kernel/test_nav_seed.cpp (14 m carried). C_BN's correction is subtracted plainly:
+    // C_BN's own update is a product and keeps no residual, and a residual for its corrections
+    // alone made binary32's attitude at rest 500 times worse. (In binary64 the same carry changes
+    // the position by 1e-8 m and is left out: corrected in turn, each step costs the same with the
+    // plain form.)
     if constexpr (P::orthonormalize_in_turn) {
       math::Mat3<D>& corrected = orthonormalize_c_bn_next_ ? state_.c_bn : state_.c_ne;
       corrected = math::orthonormalize_step(corrected);
       orthonormalize_c_bn_next_ = !orthonormalize_c_bn_next_;
     } else {
       state_.c_bn = math::orthonormalize_step(state_.c_bn);
-      if constexpr (std::is_floating_point_v<D>) {
-        const math::Mat3<D> correction = math::orthonormality_correction(state_.c_ne);
-        for (int i = 0; i < 3; ++i) {
-          for (int j = 0; j < 3; ++j) {
-            math::add_compensated(state_.c_ne.m[i][j], -correction.m[i][j], c_ne_residual_.m[i][j]);
-          }
-        }
-      } else {
+      if constexpr (!std::is_floating_point_v<D>) {
         state_.c_ne = math::orthonormalize_step(state_.c_ne);
       }
     }
@@ -316,13 +310,13 @@ class Navigator {
   typename P::height external_height_m_{};
   typename P::accel vertical_error_mps2_{};
   VerticalLoop<P> loop_{};
-  RoundingResidual phi_in_residual_[3]{};        // error feedback of phi_IN (fixed point)
-  RoundingResidual phi_en_residual_[2]{};        // error feedback of phi_EN (fixed point)
-  math::Mat3<typename P::dcm> c_ne_residual_{};  // carried rounding of C_NE (floating point)
-  typename P::height h_residual_m_{};            // carried rounding of H (floating point)
+  RoundingResidual phi_in_residual_[3]{};  // error feedback of phi_IN (fixed point)
   VerticalMode mode_ = VerticalMode::free;
   bool orthonormalize_c_bn_next_ = true;
   std::uint32_t status_ = 0U;
+  RoundingResidual phi_en_residual_[2]{};        // error feedback of phi_EN (fixed point)
+  math::Mat3<typename P::dcm> c_ne_residual_{};  // carried rounding of C_NE (floating point)
+  typename P::height h_residual_m_{};            // carried rounding of H (floating point)
 };
 
 }  // namespace sins::nav
