@@ -227,7 +227,7 @@ using FloatQuad = float __attribute__((vector_size(16)));
 #if defined(__x86_64__) && defined(__SSE2__)
 // x86-64, binary32 and binary64: the product in SSE2 lanes (detail::mat_mul_lanes), always
 // inlined, so that the navigation step holds its products itself instead of calling one copy
-// and passing each result through memory (bench/sins_bench, step: f64/seed 88-92 -> 77-80 ns).
+// and passing each result through memory (bench/sins_bench, step: f64/seed 88-92 -> 78 ns).
 template <Scalar T>
 requires std::is_floating_point_v<T>
 [[nodiscard, gnu::always_inline]] constexpr Mat3<T> operator*(const Mat3<T>& a, const Mat3<T>& b) {

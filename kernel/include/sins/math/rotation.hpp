@@ -89,8 +89,16 @@ template <class D, class A>
 // rate of the wander-azimuth frame has none (seed eq. 7). The same matrix without the products
 // of the zero component:
 //   [[1 - b y^2, b x y, a y], [b x y, 1 - b x^2, -a x], [-a y, a x, 1 - b (x^2 + y^2)]].
+namespace detail {
+// The terms both forms below share: x, y, their squares, phi^2 and the coefficients a, b.
+template <class D>
+struct HorizontalRotationTerms {
+  D x, y, xx, yy, phi_sq, a, b;
+};
+
 template <class D, class A>
-[[nodiscard]] constexpr Mat3<D> small_horizontal_rotation_matrix(A phi_x_rad, A phi_y_rad) {
+[[nodiscard, gnu::always_inline]] constexpr HorizontalRotationTerms<D> horizontal_rotation_terms(
+    A phi_x_rad, A phi_y_rad) {
   const D x = scalar_cast<D>(phi_x_rad);
   const D y = scalar_cast<D>(phi_y_rad);
   const D xx = x * x;
@@ -98,11 +106,19 @@ template <class D, class A>
   const D phi_sq = xx + yy;
   const D a = lit<D>("1") - phi_sq * lit<D>("0.1666666666666666666666666666666666667");
   const D b = lit<D>("0.5") - phi_sq * lit<D>("0.04166666666666666666666666666666666667");
+  return {x, y, xx, yy, phi_sq, a, b};
+}
+}  // namespace detail
+
+template <class D, class A>
+[[nodiscard]] constexpr Mat3<D> small_horizontal_rotation_matrix(A phi_x_rad, A phi_y_rad) {
+  const auto t = detail::horizontal_rotation_terms<D>(phi_x_rad, phi_y_rad);
   const D one = lit<D>("1");
-  const D bxy = b * (x * y);
-  const D ax = a * x;
-  const D ay = a * y;
-  return {{{one - b * yy, bxy, ay}, {bxy, one - b * xx, -ax}, {-ay, ax, one - b * phi_sq}}};
+  const D bxy = t.b * (t.x * t.y);
+  const D ax = t.a * t.x;
+  const D ay = t.a * t.y;
+  return {
+      {{one - t.b * t.yy, bxy, ay}, {bxy, one - t.b * t.xx, -ax}, {-ay, ax, one - t.b * t.phi_sq}}};
 }
 
 // small_horizontal_rotation_matrix minus the identity, each diagonal element formed as the small
@@ -111,17 +127,11 @@ template <class D, class A>
 // For an update C + C (exp(phi^) - I) whose sum keeps its rounding (add_compensated).
 template <class D, class A>
 [[nodiscard]] constexpr Mat3<D> small_horizontal_rotation_increment(A phi_x_rad, A phi_y_rad) {
-  const D x = scalar_cast<D>(phi_x_rad);
-  const D y = scalar_cast<D>(phi_y_rad);
-  const D xx = x * x;
-  const D yy = y * y;
-  const D phi_sq = xx + yy;
-  const D a = lit<D>("1") - phi_sq * lit<D>("0.1666666666666666666666666666666666667");
-  const D b = lit<D>("0.5") - phi_sq * lit<D>("0.04166666666666666666666666666666666667");
-  const D bxy = b * (x * y);
-  const D ax = a * x;
-  const D ay = a * y;
-  return {{{-(b * yy), bxy, ay}, {bxy, -(b * xx), -ax}, {-ay, ax, -(b * phi_sq)}}};
+  const auto t = detail::horizontal_rotation_terms<D>(phi_x_rad, phi_y_rad);
+  const D bxy = t.b * (t.x * t.y);
+  const D ax = t.a * t.x;
+  const D ay = t.a * t.y;
+  return {{{-(t.b * t.yy), bxy, ay}, {bxy, -(t.b * t.xx), -ax}, {-ay, ax, -(t.b * t.phi_sq)}}};
 }
 
 }  // namespace sins::math

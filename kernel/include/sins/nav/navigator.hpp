@@ -191,7 +191,7 @@ class Navigator {
     // Floating point adds the increment C_NE,m-1 (exp(phi_EN^) - I) to each element with the sum's
     // rounding carried to the next step (math::add_compensated): the increments, 3e-8 per step at
     // 200 m/s, are a few ulp of the elements near 1, and the product with exp(phi_EN^) rounds them
-    // the same way step after step (binary64: a drift of 5e-6 m in a minute of straight flight).
+    // the same way step after step (binary64: a drift of 5e-6 m in 21 s of straight flight).
     // Fixed point's LSB is absolute and its sums are exact: there the product as written.
     if constexpr (std::is_floating_point_v<D>) {
       math::Mat3<D> dc_ne =
@@ -246,9 +246,9 @@ class Navigator {
     // subtracted plainly they moved binary32's position by 555 m on the 10-minute parallel flight
     // of tests/kernel/test_nav_seed.cpp (14 m carried). C_BN's correction is subtracted plainly:
     // C_BN's own update is a product and keeps no residual, and a residual for its corrections
-    // alone made binary32's attitude at rest 500 times worse. (In binary64 the same carry changes
-    // the position by 1e-8 m and is left out: corrected in turn, each step costs the same with the
-    // plain form.)
+    // alone made binary32's attitude at rest 500 times worse. (In binary64 the same carry moves
+    // the position on that flight by 4e-8 m and is left out: corrected in turn, each step costs the
+    // same with the plain form.)
     if constexpr (P::orthonormalize_in_turn) {
       math::Mat3<D>& corrected = orthonormalize_c_bn_next_ ? state_.c_bn : state_.c_ne;
       corrected = math::orthonormalize_step(corrected);
