@@ -110,9 +110,10 @@ TEST(SeedScheme, StationaryOneHourQ64) {
 TEST(SeedScheme, StationaryOneHourF32) {
   // Single precision: the inputs themselves carry 6e-8 relative error. The bounds are what f32 is
   // measured to reach, with margin; the figures line reports the values. The position follows the
-  // velocity error (0.11 m/s at most, a Schuler oscillation, so some 90 m of position either way):
-  // f32 carries the rounding of its per-step C_NE increments and corrections (navigator.hpp),
-  // which otherwise round away at these speeds and leave the position where it started.
+  // velocity error (0.11 m/s at most, a Schuler oscillation; 190 m of position at most in the
+  // hour): f32 carries the rounding of its per-step C_NE increments and corrections
+  // (navigator.hpp), which otherwise round away at these speeds and leave the position where it
+  // started.
   const RunResult r = run_parallel_flight<PresetF32>(stationary_60(), 0.25, kOneHourSteps,
                                                      sins::nav::VerticalMode::fixed, 10'000);
   print_errors("stationary 60deg 1h (max)", "f32", r.max_errors);
