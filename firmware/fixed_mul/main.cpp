@@ -6,7 +6,9 @@
 // Sums a0 b0 + a1 b1 + a2 b2 (shifts 36 to 62) and differences a0 b0 - a1 b1 (36 to 63): random
 // operands, sums that cancel, that overflow in either direction or wrap modulo 2^128 (three
 // products of 2^126), and ties; each against round_wrapped_sum_of_products_two_word and
-// round_sum_of_products_portable. Saturating additions and subtractions (armv7em_add_saturate
+// round_sum_of_products_portable. The same sums with a carried residual added before rounding
+// (fixed_dot3_with_feedback): value, status and the sum's low word against the two-word form.
+// Saturating additions and subtractions (armv7em_add_saturate
 // behind Fixed's operators): random operands near the range's ends and the edge operands. Prints
 // the counts and exits with status 1 on the first mismatch, which it prints.
 #include <cstdint>
@@ -146,6 +148,61 @@ bool check_dot(const std::int64_t (&a)[3], const std::int64_t (&b)[3], unsigned 
   return false;
 }
 
+std::uint64_t carried_sums = 0;
+
+// A sum of products with `carried` added before rounding, through the assembly and the portable
+// two-word form: value, overflow flag and the low 64 bits of the sum.
+bool check_carried_dot(const std::int64_t (&a)[3], const std::int64_t (&b)[3], unsigned shift,
+                       std::int64_t carried) {
+  ++carried_sums;
+  const bool none[3] = {false, false, false};
+  std::uint64_t got_low = 0;
+  sins::clear_fixed_status();
+  const std::int64_t got =
+      d::armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b[2], shift, carried, &got_low);
+  const bool got_overflow = sins::fixed_status() != 0U;
+  std::uint64_t want_low = 0;
+  sins::clear_fixed_status();
+  const std::int64_t want = d::round_wrapped_sum_of_products_two_word<sins::saturate>(
+      a, b, shift, none, carried, &want_low);
+  const bool want_overflow = sins::fixed_status() != 0U;
+  if (got == want && got_overflow == want_overflow && got_low == want_low) {
+    return true;
+  }
+  sins::golden::Line line;
+  line.text("mismatch (carried sum)");
+  for (int i = 0; i < 3; ++i) {
+    line.text(" a=").hex(static_cast<std::uint64_t>(a[i]), 16);
+    line.text(" b=").hex(static_cast<std::uint64_t>(b[i]), 16);
+  }
+  line.text(" carried=")
+      .hex(static_cast<std::uint64_t>(carried), 16)
+      .text(" shift=")
+      .number(shift)
+      .text(" got=")
+      .hex(static_cast<std::uint64_t>(got), 16)
+      .text(got_overflow ? " (overflow)" : "")
+      .text(" want=")
+      .hex(static_cast<std::uint64_t>(want), 16)
+      .text(want_overflow ? " (overflow)" : "")
+      .emit();
+  return false;
+}
+
+// A residual as fixed_dot3_with_feedback carries it: |carried| <= 2^(shift - 1), the ends included.
+std::int64_t carried_residual(Random& rng, unsigned shift) {
+  const std::int64_t half = std::int64_t{1} << (shift - 1U);
+  switch (rng.next() % 4U) {
+    case 0:
+      return half;
+    case 1:
+      return -half;
+    default:
+      return static_cast<std::int64_t>(rng.next() % (2U * static_cast<std::uint64_t>(half) + 1U)) -
+             half;
+  }
+}
+
 std::uint64_t additions = 0;
 
 // a + b and a - b through Fixed's operators (the assembly on the target) against the portable
@@ -202,6 +259,10 @@ bool check_dots(Random& rng) {
     if (!check_dot(a, b, shift, difference)) {
       return false;
     }
+    const unsigned sum_shift = shift > 62U ? 62U : shift;
+    if (!check_carried_dot(a, b, sum_shift, carried_residual(rng, sum_shift))) {
+      return false;
+    }
     // Cancellation: the second product nearly the negative of the first (or, for a difference,
     // nearly equal to it).
     const auto negated = static_cast<std::int64_t>(0U - static_cast<std::uint64_t>(a[0]));
@@ -237,6 +298,11 @@ bool check_dots(Random& rng) {
           }
           if (shift <= 62U && (!check_dot(a, b, shift, false) || !check_dot(a, a, shift, false) ||
                                !check_dot(all_min, all_min, shift, false))) {
+            return false;
+          }
+          if (shift <= 62U &&
+              (!check_carried_dot(a, b, shift, carried_residual(rng, shift)) ||
+               !check_carried_dot(all_min, all_min, shift, -(std::int64_t{1} << (shift - 1U))))) {
             return false;
           }
         }
@@ -318,7 +384,9 @@ int main() {
       .number(products)
       .text(" q64 products and ")
       .number(sums)
-      .text(" sums and differences of products, and ")
+      .text(" sums and differences of products, ")
+      .number(carried_sums)
+      .text(" sums with a carried residual, and ")
       .number(additions)
       .text(" sums and differences equal the portable two-word arithmetic")
       .emit();

@@ -510,6 +510,110 @@ TEST_F(FixedTest, ProductsWithErrorFeedbackDoNotDriftWhenRepeated) {
   sins::clear_fixed_status();
 }
 
+// Dot products with error feedback (fixed_dot3_with_feedback, the q64 C_BN and C_NE products):
+// on random operands and residuals, the result is the exact sum plus the residual rounded once to
+// nearest even, and the new residual is what that rounding dropped; the portable two-word form
+// gives the same result, status and sum; a saturated result keeps its residual within 2^60.
+// Operands of up to 62 bits are checked against the exact sum; of 63 bits, where three products
+// can leave the signed 128-bit range, the two paths against each other.
+TEST_F(FixedTest, DotProductsWithErrorFeedbackRoundTheCarriedSumOnBothPaths) {
+  using Q = Fixed<std::int64_t, 60>;
+  constexpr I128 kHalf = static_cast<I128>(1) << 59;
+  std::mt19937_64 rng(0x5eed0014U);
+  int saturated = 0;
+  for (int i = 0; i < 1'000'000; ++i) {
+    std::int64_t a[3];
+    std::int64_t b[3];
+    const int bits = 1 + static_cast<int>(rng() % 63U);
+    for (int k = 0; k < 3; ++k) {
+      a[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
+      b[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
+    }
+    const auto carried = static_cast<std::int64_t>(
+        static_cast<I128>(rng() % ((std::uint64_t{1} << 60) + 1U)) - kHalf);
+    sins::RoundingResidual residual{carried};
+    sins::clear_fixed_status();
+    const Q got = sins::fixed_dot3_with_feedback<Q>(Q::from_raw(a[0]), Q::from_raw(b[0]),
+                                                    Q::from_raw(a[1]), Q::from_raw(b[1]),
+                                                    Q::from_raw(a[2]), Q::from_raw(b[2]), residual);
+    const std::uint32_t got_flags = sins::fixed_status();
+    sins::clear_fixed_status();
+    std::uint64_t portable_low = 0;
+    const bool none[3] = {false, false, false};
+    const std::int64_t portable =
+        sins::detail::round_wrapped_sum_of_products_two_word<sins::saturate>(
+            a, b, 60, none, carried, &portable_low);
+    ASSERT_EQ(got.raw(), portable) << i;
+    ASSERT_EQ(got_flags, sins::fixed_status()) << i;
+    ASSERT_LE(residual.units, std::int64_t{1} << 60) << i;
+    ASSERT_GE(residual.units, -(std::int64_t{1} << 60)) << i;
+    if (bits > 62) {
+      continue;  // the exact sum may need 129 bits: the two paths agree, no reference
+    }
+    I128 sum = carried;
+    for (int k = 0; k < 3; ++k) {
+      sum += static_cast<I128>(a[k]) * static_cast<I128>(b[k]);
+    }
+    ASSERT_EQ(portable_low, static_cast<std::uint64_t>(sum)) << i;
+    I128 q = sum >> 60;
+    const I128 rem = sum - (q << 60);
+    if (rem > kHalf || (rem == kHalf && (q & 1) != 0)) {
+      ++q;
+    }
+    bool overflow = false;
+    const std::int64_t expected = saturate64(q, &overflow);
+    ASSERT_EQ(got.raw(), expected) << i;
+    ASSERT_EQ(got_flags != 0U, overflow) << i;
+    if (overflow) {
+      ++saturated;
+    } else {
+      ASSERT_EQ(static_cast<I128>(residual.units), sum - (q << 60)) << i;
+      ASSERT_LE(static_cast<I128>(residual.units), kHalf) << i;
+      ASSERT_GE(static_cast<I128>(residual.units), -kHalf) << i;
+    }
+  }
+  EXPECT_GT(saturated, 1000);
+  sins::clear_fixed_status();
+}
+
+// A row times a constant column, repeated: with error feedback the results sum to within one LSB
+// of n times the exact dot product; rounded plainly they drift by the same fraction of an LSB
+// every call.
+TEST_F(FixedTest, DotProductsWithErrorFeedbackDoNotDriftWhenRepeated) {
+  using Q = Fixed<std::int64_t, 60>;
+  std::mt19937_64 rng(0x5eed0015U);
+  int plain_drifted = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Q a[3];
+    Q b[3];
+    I128 exact = 0;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = Q::from_raw(static_cast<std::int64_t>(rng()) >> 4U);
+      b[k] = Q::from_raw(static_cast<std::int64_t>(rng()) >> (4U + rng() % 40U));
+      exact += static_cast<I128>(a[k].raw()) * static_cast<I128>(b[k].raw());
+    }
+    sins::RoundingResidual residual;
+    I128 with_feedback = 0;
+    I128 plain = 0;
+    constexpr int kCalls = 10'000;
+    for (int n = 1; n <= kCalls; ++n) {
+      with_feedback += static_cast<I128>(
+          sins::fixed_dot3_with_feedback<Q>(a[0], b[0], a[1], b[1], a[2], b[2], residual).raw());
+      plain += static_cast<I128>(sins::fixed_dot3<Q>(a[0], b[0], a[1], b[1], a[2], b[2]).raw());
+      const I128 drift = (with_feedback << 60) - exact * n;
+      ASSERT_LE(drift, static_cast<I128>(1) << 60) << trial << " " << n;
+      ASSERT_GE(drift, -(static_cast<I128>(1) << 60)) << trial << " " << n;
+    }
+    const I128 plain_drift = (plain << 60) - exact * kCalls;
+    plain_drifted += (plain_drift > (static_cast<I128>(100) << 60) ||
+                      plain_drift < -(static_cast<I128>(100) << 60))
+                         ? 1
+                         : 0;
+  }
+  EXPECT_GT(plain_drifted, 90);  // the plain sums do drift: the feedback is what holds them
+  EXPECT_FALSE(sins::fixed_status_raised(FixedStatus::overflow));
+}
+
 #endif
 
 TEST_F(FixedTest, Int32ProductsAndQuotientsMatchA64BitReference) {

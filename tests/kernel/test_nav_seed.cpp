@@ -145,19 +145,19 @@ TEST(SeedScheme, ParallelFlightMatchesClosedFormQ64) {
 }
 
 // With constant signals every step repeats the same roundings. q64 rounds the per-step rotation
-// vectors with error feedback (sins::mul_with_feedback), so they do not add up to a tilt drift, and
-// q64's velocity, attitude and height errors stay below f64's (f64 carries the rounding of its
-// height sum, navigator.hpp, so its height follows its vertical velocity error as q64's does).
-// The horizontal error is the exception: here both presets are at the level of their rounding
-// noise, about 1e-7 m after 10 minutes, and the seed scheme in f64 happens to sit low in it:
-// q64 1.3e-7 m against f64 5.6e-8 m, where f64's compensated schemes on the same flight reach
-// 1.0e-7 and 1.4e-7 m. That case is held to 2.5 times.
+// vectors with error feedback (sins::mul_with_feedback), so they do not add up to a tilt drift,
+// and it feeds back the roundings of C_BN's product with exp(phi_IB^) and of C_NE's with
+// exp(phi_EN^) (math::mul_with_feedback, navigator.hpp), factors that are nearly the same matrix
+// every step: rounded plainly they tilt q64 by 1.6e-16 rad/s, and its horizontal error reaches
+// 1.3e-7 m, 2.3 times f64's. Fed back, every error of q64 is below f64's: horizontal 4.7e-8
+// against 5.6e-8 m, attitude 2.0e-14 against 1.6e-13 rad (f64 carries the rounding of its height
+// sum, navigator.hpp, so its height follows its vertical velocity error).
 TEST(SeedScheme, ParallelFlightQ64DoesNotLoseToF64) {
   const RunResult q64 = run_parallel_flight<PresetQ64>(parallel_45(), 0.0, kTenMinuteSteps,
                                                        sins::nav::VerticalMode::free);
   const RunResult f64 = run_parallel_flight<PresetF64>(parallel_45(), 0.0, kTenMinuteSteps,
                                                        sins::nav::VerticalMode::free);
-  EXPECT_LE(q64.max_errors.horizontal_m, 2.5 * f64.max_errors.horizontal_m);
+  EXPECT_LE(q64.max_errors.horizontal_m, 1.1 * f64.max_errors.horizontal_m);
   EXPECT_LE(q64.max_errors.velocity_mps, 1.1 * f64.max_errors.velocity_mps);
   EXPECT_LE(q64.max_errors.attitude_rad, 1.1 * f64.max_errors.attitude_rad);
   EXPECT_LE(q64.max_errors.height_m, 1.1 * f64.max_errors.height_m);

@@ -249,6 +249,32 @@ template <Scalar T>
   });
 }
 
+// The rounding residuals of the nine elements of a product with error feedback.
+struct ProductResidual {
+  RoundingResidual element[3][3];
+};
+
+// A B with each element's rounding carried to the next call (sins::sum_of_products_with_feedback):
+// for a matrix multiplied step after step by a nearly constant factor, whose roundings would
+// otherwise repeat. Fixed point only; floating point gives A B as written and leaves the
+// residuals alone.
+template <Scalar T>
+[[nodiscard]] constexpr Mat3<T> mul_with_feedback(const Mat3<T>& a, const Mat3<T>& b,
+                                                  ProductResidual& residual) {
+  if constexpr (is_fixed_v<T>) {
+    // The element function always inlined, so that each of the nine has its indices as constants
+    // (the q64 step on x86-64, bench/cycle_cost: 7 928 instructions, 8 100 with a loop).
+    return detail::generate_mat3<T>([&](std::size_t i,
+                                        std::size_t j) __attribute__((always_inline)) {
+      return sins::sum_of_products_with_feedback<T>(a.m[i][0], b.m[0][j], a.m[i][1], b.m[1][j],
+                                                    a.m[i][2], b.m[2][j], residual.element[i][j]);
+    });
+  } else {
+    (void)residual;
+    return a * b;
+  }
+}
+
 // A^T B: C_ij = (A_0i*B_0j + A_1i*B_1j) + A_2i*B_2j, without forming A^T.
 template <Scalar T>
 [[nodiscard]] constexpr Mat3<T> transpose_mul(const Mat3<T>& a, const Mat3<T>& b) {

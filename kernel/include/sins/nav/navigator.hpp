@@ -113,6 +113,17 @@ template <class T>
   return ((newest + newest) + newest) - older;
 }
 
+// The error feedback of the C_BN and C_NE products (fixed point, math::mul_with_feedback); empty
+// for floating point, which multiplies as written.
+struct FixedPointProductFeedback {
+  math::ProductResidual c_bn;
+  math::ProductResidual c_ne;
+};
+struct NoProductFeedback {};
+template <class P>
+using ProductFeedback = std::conditional_t<std::is_floating_point_v<typename P::dcm>,
+                                           NoProductFeedback, FixedPointProductFeedback>;
+
 // The navigation state and its step, for preset P and body-motion scheme Scheme<P>.
 template <class P, template <class> class Scheme>
 class Navigator {
@@ -132,6 +143,12 @@ class Navigator {
     vertical_error_mps2_ = typename P::accel{};
     c_ne_residual_ = math::Mat3<typename P::dcm>{};
     h_residual_m_ = typename P::height{};
+    if constexpr (!std::is_floating_point_v<typename P::dcm>) {
+      // The fixed-point error feedback starts from nothing (floating point does not use it).
+      feedback_ = ProductFeedback<P>{};
+      phi_in_residual_[0] = phi_in_residual_[1] = phi_in_residual_[2] = RoundingResidual{};
+      phi_en_residual_[0] = phi_en_residual_[1] = RoundingResidual{};
+    }
     loop_ = vertical_loop<P>(lit<typename P::dcm>("0.01"), tau_s);  // T = 100 s
     reciprocals_ = earth::exact_reciprocals<P>(state_.c_ne.m[2][2], state_.h_m);
     const AdamsTerms<P> t = adams_terms(state_, reciprocals_);
@@ -167,10 +184,19 @@ class Navigator {
          sins::mul_with_feedback<Ang>(omega_in_ab2.v[1], half_tau_s_, phi_in_residual_[1]),
          sins::mul_with_feedback<Ang>(omega_in_ab2.v[2], half_tau_s_, phi_in_residual_[2])}};
     // C_BN,m = exp(phi_IN^) C_BN,m-1 exp(phi_IB^)                       (seed eq. 8)
+    // (Fixed point rounds the product with exp(phi_IB^) with error feedback, element by element:
+    // under a constant body rate that factor is the same matrix every step, and its roundings,
+    // repeated, added up to a tilt drift of 1.6e-16 rad/s on the parallel flight of
+    // tests/kernel/test_nav_seed.cpp. Floating point multiplies as written.)
     const math::Mat3<D> c_bn_prev = state_.c_bn;
     const math::Vec3<Ang> phi_ib = scheme_.rotation_vector(sample, c_bn_prev);
-    state_.c_bn =
-        math::small_rotation_matrix<D>(phi_in) * c_bn_prev * math::rotation_matrix<D>(phi_ib);
+    if constexpr (std::is_floating_point_v<D>) {
+      state_.c_bn =
+          math::small_rotation_matrix<D>(phi_in) * c_bn_prev * math::rotation_matrix<D>(phi_ib);
+    } else {
+      state_.c_bn = math::mul_with_feedback(math::small_rotation_matrix<D>(phi_in) * c_bn_prev,
+                                            math::rotation_matrix<D>(phi_ib), feedback_.c_bn);
+    }
 
     // dV_BN from the scheme; dV_gc = 1/2 (3 Vdot_gc,m-1 - Vdot_gc,m-2) tau  (seed eq. 14)
     const math::Vec3<V> dv_bn = scheme_.velocity_increment(sample, c_bn_prev, state_.c_bn, phi_in);
@@ -192,7 +218,8 @@ class Navigator {
     // rounding carried to the next step (math::add_compensated): the increments, 3e-8 per step at
     // 200 m/s, are a few ulp of the elements near 1, and the product with exp(phi_EN^) rounds them
     // the same way step after step (binary64: a drift of 5e-6 m in 21 s of straight flight).
-    // Fixed point's LSB is absolute and its sums are exact: there the product as written.
+    // Fixed point's LSB is absolute and its sums are exact: there the product, its roundings fed
+    // back as C_BN's are (the factor changes as slowly).
     if constexpr (std::is_floating_point_v<D>) {
       math::Mat3<D> dc_ne =
           state_.c_ne * math::small_horizontal_rotation_increment<D>(adams_en(0), adams_en(1));
@@ -203,8 +230,9 @@ class Navigator {
       }
       math::add_compensated(state_.c_ne, dc_ne, c_ne_residual_);
     } else {
-      state_.c_ne =
-          state_.c_ne * math::small_horizontal_rotation_matrix<D>(adams_en(0), adams_en(1));
+      state_.c_ne = math::mul_with_feedback(
+          state_.c_ne, math::small_horizontal_rotation_matrix<D>(adams_en(0), adams_en(1)),
+          feedback_.c_ne);
     }
 
     // H_m = H_m-1 + 1/2 (V_U,m-1 + V_U,m) tau                            (seed eq. 15)
@@ -317,6 +345,7 @@ class Navigator {
   RoundingResidual phi_en_residual_[2]{};        // error feedback of phi_EN (fixed point)
   math::Mat3<typename P::dcm> c_ne_residual_{};  // carried rounding of C_NE (floating point)
   typename P::height h_residual_m_{};            // carried rounding of H (floating point)
+  [[no_unique_address]] ProductFeedback<P> feedback_{};  // (fixed point)
 };
 
 }  // namespace sins::nav

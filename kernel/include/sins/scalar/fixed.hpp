@@ -406,10 +406,13 @@ template <class Overflow>
 // so G' fits 32 bits): each term is within one of p_i / 2^97, so S / 2^97 lies within 3 of G',
 // while a sum that overflows has |S| / 2^97 >= 2^(shift-34) - 2^-34 >= 4 - 2^-34 for shift >= 36;
 // G' then has the sign of S.
+// With `sum_low` given (fixed_dot3_with_feedback), `carried` (|carried| <= 2^62) joins the sum
+// and not G': it moves S / 2^97 by at most 2^-35, which the margin above absorbs; `sum_low`
+// receives the low 64 bits of the sum before rounding. Without it, `carried` is ignored.
 template <bool kDifference>
 [[nodiscard]] SINS_FIXED_INLINE inline std::int64_t armv7em_dot_two_word(
     std::int64_t a0, std::int64_t b0, std::int64_t a1, std::int64_t b1, std::int64_t a2,
-    std::int64_t b2, unsigned shift) {
+    std::int64_t b2, unsigned shift, std::int64_t carried = 0, std::uint64_t* sum_low = nullptr) {
   const U128 p0 = signed_wide_mul(a0, b0);
   auto s0 = static_cast<std::uint32_t>(p0.lo);
   auto s1 = static_cast<std::uint32_t>(p0.lo >> 32U);
@@ -451,6 +454,13 @@ template <bool kDifference>
   } else {
     (void)a2;
     (void)b2;
+  }
+  if (sum_low != nullptr) {  // known at compile time: the carried form gives both
+    const auto c = static_cast<std::uint64_t>(carried);
+    const std::uint32_t g_before = g;
+    accumulate(U128{sign_word(c), c}, false);
+    g = g_before;
+    *sum_low = (static_cast<std::uint64_t>(s1) << 32U) | s0;
   }
   return armv7em_round_narrow(s0, s1, s2, s3, g, shift);
 }
@@ -862,11 +872,21 @@ template <class SR, class Overflow, class I, class W>
 // overflow the half width; S / 2^(n+1) lies in [G, G + 3); and an overflowing S has
 // |S| / 2^(n+1) >= 2^(shift-2) - 2^(shift-2-n), just under 4 for shift >= 4, so G >= 1 for a
 // positive S and G < 0 for a negative one.
+//
+// `carried` (|carried| <= 2^shift, fixed_dot3_with_feedback) joins S and not G: it moves
+// S / 2^(n+1) by at most 2^(shift-n-1) <= 1/8, which the margins above absorb. When `sum_low` is
+// given, it receives the low 64 bits of S before rounding.
 template <class SR, class Overflow, class I, class W>
-[[nodiscard]] constexpr SR round_wrapped_sum_of_products(I p0, I p1, I p2, unsigned shift) {
+[[nodiscard]] constexpr SR round_wrapped_sum_of_products(I p0, I p1, I p2, unsigned shift,
+                                                         I carried = 0,
+                                                         std::uint64_t* sum_low = nullptr) {
   constexpr unsigned half_bits = sizeof(I) * 4U;
-  const auto sum = static_cast<I>(
-      static_cast<W>(static_cast<W>(static_cast<W>(p0) + static_cast<W>(p1)) + static_cast<W>(p2)));
+  const auto sum = static_cast<I>(static_cast<W>(
+      static_cast<W>(static_cast<W>(static_cast<W>(p0) + static_cast<W>(p1)) + static_cast<W>(p2)) +
+      static_cast<W>(carried)));
+  if (sum_low != nullptr) {
+    *sum_low = static_cast<std::uint64_t>(static_cast<W>(sum));
+  }
   const I q = shr_round_even_signed<I, W>(sum, shift);
   using Half = std::conditional_t<(sizeof(I) > sizeof(std::int64_t)), std::int64_t, std::int32_t>;
   const auto upper = [](I p) { return static_cast<Half>(p >> (half_bits + 1U)); };
@@ -887,11 +907,13 @@ template <class SR, class Overflow, class I, class W>
 // round_wrapped_sum_of_products on the portable two-word type, for 64-bit storage and
 // 4 <= shift <= 62: the signed products summed modulo 2^128, rounded, and narrowed; the sign for
 // saturation from G = sum (p_i >> 65) (the argument above, with n = 64).
+// `carried` and `sum_low` as in round_wrapped_sum_of_products.
 template <class Overflow>
 [[nodiscard]] SINS_FIXED_INLINE constexpr std::int64_t round_wrapped_sum_of_products_two_word(
     const std::int64_t (&a)[3], const std::int64_t (&b)[3], unsigned shift,
-    const bool (&subtract)[3]) {
-  U128 sum{};
+    const bool (&subtract)[3], std::int64_t carried = 0, std::uint64_t* sum_low = nullptr) {
+  const auto carried_bits = static_cast<std::uint64_t>(carried);
+  U128 sum{sign_word(carried_bits), carried_bits};
   std::int64_t upper_sum = 0;
   for (int i = 0; i < 3; ++i) {
     const U128 p = signed_wide_mul(a[i], b[i]);
@@ -900,6 +922,9 @@ template <class Overflow>
     const U128 term = add(U128{p.hi ^ flip, p.lo ^ flip}, U128{0U, flip & 1U});
     sum = add(sum, term);
     upper_sum += static_cast<std::int64_t>(sar_word(term.hi, 1U));
+  }
+  if (sum_low != nullptr) {
+    *sum_low = sum.lo;
   }
   return narrow_two_word<Overflow>(sar_round_even(sum, shift), upper_sum < 0);
 }
@@ -956,9 +981,14 @@ template <class SR, class Overflow>
 namespace detail {
 
 // s0 a0 b0 + s1 a1 b1 + s2 a2 b2 (s_i = -1 where subtract[i]) exactly, rounded once into R.
+// With `carried` (in units of the exact products' LSB) added to the sum before it is rounded, and
+// the sum's low 64 bits written to `sum_low` when it is given: both for fixed_dot3_with_feedback,
+// which takes the wrapped-sum forms only (64-bit storage, saturating, 4 <= shift <= 62).
 template <FixedPoint R, FixedPoint A, FixedPoint B>
 [[nodiscard]] SINS_FIXED_INLINE constexpr R signed_dot3(A a0, B b0, A a1, B b1, A a2, B b2,
-                                                        const bool (&subtract)[3]) {
+                                                        const bool (&subtract)[3],
+                                                        std::int64_t carried = 0,
+                                                        std::uint64_t* sum_low = nullptr) {
   constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
   static_assert(shift >= 2, "a rounded dot product needs two fraction bits to drop");
   using SR = typename R::storage_type;
@@ -975,8 +1005,8 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
     if constexpr (std::is_same_v<SR, std::int64_t> && OR::saturates && shift >= 36 && shift <= 63) {
       if (!std::is_constant_evaluated() && !subtract[0] && !subtract[2]) {
         if (!subtract[1] && shift <= 62) {
-          return R::from_raw(
-              armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
+          return R::from_raw(armv7em_dot_two_word<false>(a[0], b[0], a[1], b[1], a[2], b[2], shift,
+                                                         carried, sum_low));
         }
         if (subtract[1] && (a[2] == 0 || b[2] == 0)) {
           return R::from_raw(armv7em_dot_two_word<true>(a[0], b[0], a[1], b[1], a[2], b[2], shift));
@@ -985,8 +1015,8 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
     }
 #endif
     if constexpr (std::is_same_v<SR, std::int64_t> && shift >= 4 && shift <= 62) {
-      return R::from_raw(
-          round_wrapped_sum_of_products_two_word<OR>(a, b, static_cast<unsigned>(shift), subtract));
+      return R::from_raw(round_wrapped_sum_of_products_two_word<OR>(
+          a, b, static_cast<unsigned>(shift), subtract, carried, sum_low));
     } else {
       return R::from_raw(
           round_sum_of_products_portable<SR, OR>(a, b, static_cast<unsigned>(shift), subtract));
@@ -1001,7 +1031,7 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
     if constexpr (shift >= 4 && shift <= storage_bits - 2) {
       return R::from_raw(round_wrapped_sum_of_products<SR, OR, I, W>(
           product(a0, b0, subtract[0]), product(a1, b1, subtract[1]), product(a2, b2, subtract[2]),
-          static_cast<unsigned>(shift)));
+          static_cast<unsigned>(shift), static_cast<I>(carried), sum_low));
     } else {
       return R::from_raw(round_sum_of_products<SR, OR, I, W>(
           product(a0, b0, subtract[0]), product(a1, b1, subtract[1]), product(a2, b2, subtract[2]),
@@ -1060,6 +1090,36 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
   const std::int64_t correction = (t + kUnit / 2) >> shift;  // floor((t + 2^(s-1)) / 2^s)
   residual.units = t - correction * kUnit;
   return q1 + R::from_raw(static_cast<typename R::storage_type>(correction));
+}
+
+// (a0 b0 + a1 b1) + a2 b2 rounded into R with error feedback, as mul_with_feedback does for one
+// product: the residual the previous call left joins the exact sum before it is rounded once, and
+// the new residual is what that rounding dropped, S + r - q 2^s with |S + r - q 2^s| <= 2^(s-1),
+// taken from the low 64 bits of the sum. So the rounding errors of a product repeated step after
+// step (a direction cosine matrix times a nearly constant rotation) do not add up: the sum of the
+// results stays within one LSB of the exact sum. When q saturates, the remainder against the
+// saturated value is wrapped into [-2^s, 2^s), so the residual stays bounded. 64-bit storage,
+// saturating, 4 <= s = A::frac_bits + B::frac_bits - R::frac_bits <= 62. Branch-free.
+template <FixedPoint R, FixedPoint A, FixedPoint B>
+[[nodiscard]] SINS_FIXED_INLINE constexpr R fixed_dot3_with_feedback(A a0, B b0, A a1, B b1, A a2,
+                                                                     B b2,
+                                                                     RoundingResidual& residual) {
+  constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
+  static_assert(std::is_same_v<typename R::storage_type, std::int64_t> &&
+                    std::is_same_v<typename A::storage_type, std::int64_t> &&
+                    std::is_same_v<typename B::storage_type, std::int64_t> &&
+                    R::overflow_policy::saturates,
+                "error feedback on a dot product is for 64-bit saturating formats");
+  static_assert(shift >= 4 && shift <= 62, "the residual must fit the wrapped-sum forms");
+  std::uint64_t sum_low = 0;
+  const R q = detail::signed_dot3<R>(a0, b0, a1, b1, a2, b2, {false, false, false}, residual.units,
+                                     &sum_low);
+  constexpr unsigned kSpare = 63U - static_cast<unsigned>(shift);
+  const std::uint64_t remainder =
+      sum_low - (static_cast<std::uint64_t>(q.raw()) << static_cast<unsigned>(shift));
+  // Bits 0..shift of the remainder, sign-extended: the remainder itself unless q saturated.
+  residual.units = static_cast<std::int64_t>(remainder << kSpare) >> kSpare;
+  return q;
 }
 
 // Host code and tests only: the kernel never converts through double. The value of x, rounded to

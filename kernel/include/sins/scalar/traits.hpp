@@ -122,6 +122,20 @@ template <class R, class A, class B>
   }
 }
 
+// (a0 b0 + a1 b1) + a2 b2 in R with error feedback (fixed point: fixed_dot3_with_feedback in
+// fixed.hpp). Floating point: sum_of_products as written, the residual left alone, for the reason
+// mul_with_feedback gives.
+template <class R, class A, class B>
+[[nodiscard]] constexpr R sum_of_products_with_feedback(A a0, B b0, A a1, B b1, A a2, B b2,
+                                                        RoundingResidual& residual) {
+  if constexpr (is_fixed_v<R>) {
+    return fixed_dot3_with_feedback<R>(a0, b0, a1, b1, a2, b2, residual);
+  } else {
+    (void)residual;
+    return sum_of_products<R>(a0, b0, a1, b1, a2, b2);
+  }
+}
+
 // a b - c d in R: rounded products for floating point, one rounding for fixed point.
 template <class R, class A, class B>
 [[nodiscard]] constexpr R difference_of_products(A a, B b, A c, B d) {
