@@ -59,6 +59,19 @@ struct Random : sins::firmware::CheckRandom {
 
 std::uint64_t products = 0;
 
+// " shift=S got=G want=W" on a mismatch line, each value marked when it overflowed.
+sins::golden::Line& got_want(sins::golden::Line& line, unsigned shift, std::int64_t got,
+                             bool got_overflow, std::int64_t want, bool want_overflow) {
+  return line.text(" shift=")
+      .number(shift)
+      .text(" got=")
+      .hex(static_cast<std::uint64_t>(got), 16)
+      .text(got_overflow ? " (overflow)" : "")
+      .text(" want=")
+      .hex(static_cast<std::uint64_t>(want), 16)
+      .text(want_overflow ? " (overflow)" : "");
+}
+
 bool check(std::int64_t a, std::int64_t b, unsigned shift) {
   ++products;
   const auto ua = static_cast<std::uint64_t>(a);
@@ -81,20 +94,12 @@ bool check(std::int64_t a, std::int64_t b, unsigned shift) {
   if (got == want && got_overflow == want_overflow) {
     return true;
   }
-  sins::golden::Line()
-      .text("mismatch a=")
+  sins::golden::Line line;
+  line.text("mismatch a=")
       .hex(static_cast<std::uint64_t>(a), 16)
       .text(" b=")
-      .hex(static_cast<std::uint64_t>(b), 16)
-      .text(" shift=")
-      .number(shift)
-      .text(" got=")
-      .hex(static_cast<std::uint64_t>(got), 16)
-      .text(got_overflow ? " (overflow)" : "")
-      .text(" want=")
-      .hex(static_cast<std::uint64_t>(want), 16)
-      .text(want_overflow ? " (overflow)" : "")
-      .emit();
+      .hex(static_cast<std::uint64_t>(b), 16);
+  got_want(line, shift, got, got_overflow, want, want_overflow).emit();
   return false;
 }
 
@@ -134,14 +139,7 @@ bool check_dot(const std::int64_t (&a)[3], const std::int64_t (&b)[3], unsigned 
     line.text(" a=").hex(static_cast<std::uint64_t>(a[i]), 16);
     line.text(" b=").hex(static_cast<std::uint64_t>(bb[i]), 16);
   }
-  line.text(" shift=")
-      .number(shift)
-      .text(" got=")
-      .hex(static_cast<std::uint64_t>(got), 16)
-      .text(got_overflow ? " (overflow)" : "")
-      .text(" want=")
-      .hex(static_cast<std::uint64_t>(wrapped), 16)
-      .text(wrapped_overflow ? " (overflow)" : "")
+  got_want(line, shift, got, got_overflow, wrapped, wrapped_overflow)
       .text(" portable=")
       .hex(static_cast<std::uint64_t>(portable), 16)
       .emit();
@@ -175,17 +173,8 @@ bool check_carried_dot(const std::int64_t (&a)[3], const std::int64_t (&b)[3], u
     line.text(" a=").hex(static_cast<std::uint64_t>(a[i]), 16);
     line.text(" b=").hex(static_cast<std::uint64_t>(b[i]), 16);
   }
-  line.text(" carried=")
-      .hex(static_cast<std::uint64_t>(carried), 16)
-      .text(" shift=")
-      .number(shift)
-      .text(" got=")
-      .hex(static_cast<std::uint64_t>(got), 16)
-      .text(got_overflow ? " (overflow)" : "")
-      .text(" want=")
-      .hex(static_cast<std::uint64_t>(want), 16)
-      .text(want_overflow ? " (overflow)" : "")
-      .emit();
+  line.text(" carried=").hex(static_cast<std::uint64_t>(carried), 16);
+  got_want(line, shift, got, got_overflow, want, want_overflow).emit();
   return false;
 }
 

@@ -321,6 +321,16 @@ TEST_F(FixedTest, EdgeOperandsAgreeOnBothPathsAndWithTheReference) {
 #endif
 
 #if SINS_HAVE_NATIVE_INT128
+// Three pairs of operands of one random magnitude (1 to 63 bits) and random signs; the bits.
+int random_dot_operands(std::mt19937_64& rng, std::int64_t (&a)[3], std::int64_t (&b)[3]) {
+  const int bits = 1 + static_cast<int>(rng() % 63U);
+  for (int k = 0; k < 3; ++k) {
+    a[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
+    b[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
+  }
+  return bits;
+}
+
 // Sums of three products rounded once (fixed_dot3): the native path, the portable path and an
 // exact signed reference agree, including operands at the limits where the exact sum needs 129
 // bits.
@@ -331,11 +341,7 @@ TEST_F(FixedTest, DotProductsRoundTheExactSumOnceOnBothPaths) {
   for (int i = 0; i < 2'000'000; ++i) {
     std::int64_t a[3];
     std::int64_t b[3];
-    const int bits = 1 + static_cast<int>(rng() % 63U);
-    for (int k = 0; k < 3; ++k) {
-      a[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
-      b[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
-    }
+    const int bits = random_dot_operands(rng, a, b);
     const bool extreme = rng() % 50U == 0U;
     if (extreme) {
       a[0] = b[0] = std::numeric_limits<std::int64_t>::min();
@@ -524,11 +530,7 @@ TEST_F(FixedTest, DotProductsWithErrorFeedbackRoundTheCarriedSumOnBothPaths) {
   for (int i = 0; i < 1'000'000; ++i) {
     std::int64_t a[3];
     std::int64_t b[3];
-    const int bits = 1 + static_cast<int>(rng() % 63U);
-    for (int k = 0; k < 3; ++k) {
-      a[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
-      b[k] = static_cast<std::int64_t>(rng() >> (64 - bits)) * ((rng() & 1U) != 0U ? -1 : 1);
-    }
+    const int bits = random_dot_operands(rng, a, b);
     const auto carried = static_cast<std::int64_t>(
         static_cast<I128>(rng() % ((std::uint64_t{1} << 60) + 1U)) - kHalf);
     sins::RoundingResidual residual{carried};
