@@ -594,19 +594,20 @@ TEST_F(FixedTest, DotProductsWithErrorFeedbackDoNotDriftWhenRepeated) {
       b[k] = Q::from_raw(static_cast<std::int64_t>(rng()) >> (4U + rng() % 40U));
       exact += static_cast<I128>(a[k].raw()) * static_cast<I128>(b[k].raw());
     }
+    // The drifts, summed step by step: each call's result times 2^60 minus the exact sum (n times
+    // the exact sum itself would leave the 128-bit range).
     sins::RoundingResidual residual;
-    I128 with_feedback = 0;
-    I128 plain = 0;
+    I128 drift = 0;
+    I128 plain_drift = 0;
     constexpr int kCalls = 10'000;
     for (int n = 1; n <= kCalls; ++n) {
-      with_feedback += static_cast<I128>(
-          sins::fixed_dot3_with_feedback<Q>(a[0], b[0], a[1], b[1], a[2], b[2], residual).raw());
-      plain += static_cast<I128>(sins::fixed_dot3<Q>(a[0], b[0], a[1], b[1], a[2], b[2]).raw());
-      const I128 drift = (with_feedback << 60) - exact * n;
+      const Q q = sins::fixed_dot3_with_feedback<Q>(a[0], b[0], a[1], b[1], a[2], b[2], residual);
+      drift += (static_cast<I128>(q.raw()) << 60) - exact;
       ASSERT_LE(drift, static_cast<I128>(1) << 60) << trial << " " << n;
       ASSERT_GE(drift, -(static_cast<I128>(1) << 60)) << trial << " " << n;
+      const Q plain = sins::fixed_dot3<Q>(a[0], b[0], a[1], b[1], a[2], b[2]);
+      plain_drift += (static_cast<I128>(plain.raw()) << 60) - exact;
     }
-    const I128 plain_drift = (plain << 60) - exact * kCalls;
     plain_drifted += (plain_drift > (static_cast<I128>(100) << 60) ||
                       plain_drift < -(static_cast<I128>(100) << 60))
                          ? 1
