@@ -717,6 +717,63 @@ void check_compensated_sum(double plain_error_at_least) {
   EXPECT_GE(std::abs(static_cast<double>(plain) - exact), plain_error_at_least);
 }
 
+// mul_with_feedback in fixed point: from a zero residual each element is the plain product's, and
+// its residual is what the rounding dropped; the same product repeated sums, element by element,
+// to within one LSB of n times the exact sum, where the plain products drift. In floating point it
+// is the plain product, the residuals left alone.
+TEST(ProductWithFeedback, CarriesEachElementsRounding) {
+  __extension__ using I128 = __int128;
+  Rng rng(11);
+  const Mat3<Q4_60> a = random_mat<Q4_60>(rng, 1.0);
+  const Mat3<Q4_60> b = random_mat<Q4_60>(rng, 1.0);
+  const auto exact = [&](std::size_t i, std::size_t j) {
+    I128 sum = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      sum += static_cast<I128>(a.m[i][k].raw()) * static_cast<I128>(b.m[k][j].raw());
+    }
+    return sum;
+  };
+  sins::math::ProductResidual residual{};
+  const Mat3<Q4_60> first = sins::math::mul_with_feedback(a, b, residual);
+  EXPECT_EQ(first, a * b);
+  I128 drift[3][3]{};
+  I128 plain_drift[3][3]{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      drift[i][j] = (static_cast<I128>(first.m[i][j].raw()) << 60) - exact(i, j);
+      EXPECT_EQ(static_cast<I128>(residual.element[i][j].units), -drift[i][j]);
+      plain_drift[i][j] = drift[i][j];
+    }
+  }
+  const Mat3<Q4_60> plain = a * b;
+  for (int n = 2; n <= 5000; ++n) {
+    const Mat3<Q4_60> c = sins::math::mul_with_feedback(a, b, residual);
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        drift[i][j] += (static_cast<I128>(c.m[i][j].raw()) << 60) - exact(i, j);
+        plain_drift[i][j] += (static_cast<I128>(plain.m[i][j].raw()) << 60) - exact(i, j);
+        ASSERT_LE(drift[i][j], static_cast<I128>(1) << 60) << n;
+        ASSERT_GE(drift[i][j], -(static_cast<I128>(1) << 60)) << n;
+      }
+    }
+  }
+  int plain_drifted = 0;
+  for (const auto& row : plain_drift) {
+    for (const I128 d : row) {
+      plain_drifted +=
+          (d > (static_cast<I128>(10) << 60) || d < -(static_cast<I128>(10) << 60)) ? 1 : 0;
+    }
+  }
+  EXPECT_GE(plain_drifted, 7);  // almost every plain element drifts by more than 10 LSB
+
+  const Mat3<double> x = random_mat<double>(rng, 1.0);
+  const Mat3<double> y = random_mat<double>(rng, 1.0);
+  sins::math::ProductResidual untouched{};
+  untouched.element[1][2].units = 42;
+  EXPECT_EQ(sins::math::mul_with_feedback(x, y, untouched), x * y);
+  EXPECT_EQ(untouched.element[1][2].units, 42);
+}
+
 TEST(CompensatedSum, CarriesTheRoundingOfSmallIncrements) {
   check_compensated_sum<float>(0.029);  // plain: 0.7 unchanged, 0.03 short
   check_compensated_sum<double>(1e-12);
