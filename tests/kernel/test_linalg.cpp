@@ -580,6 +580,60 @@ TYPED_TEST(LinalgTest, OrthonormalizeStepIsQuadratic) {
   check_orthonormalization<T>(1e-2, 10, floor);
 }
 
+// The pair correction (orthonormalize_row_pair): each call changes only its two rows; visiting
+// the pairs (0, 1), (1, 2), (2, 0) in turn converges to rounding level and keeps the attitude R of
+// C = (I + E) R, E symmetric, to second order in E (a product of symmetric factors is not
+// symmetric; a correction that rotated at first order, as one row corrected alone does, would
+// leave C a quarter of the orthogonality errors, about 2e-4 here, away from R); and exact
+// rotations stay as they are.
+template <class T>
+void check_row_pair_orthonormalization(std::uint64_t seed, double floor) {
+  Rng rng(seed);
+  const double kPi = 3.14159265358979323846;
+  for (int n = 0; n < 50; ++n) {
+    const DMat r = rotation(rng.uniform(1.0), rng.uniform(1.0), rng.uniform(1.0), rng.uniform(kPi));
+    DMat i_plus_e{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = i; j < 3; ++j) {
+        i_plus_e[i][j] = 1e-3 * rng.uniform(1.0) + (i == j ? 1.0 : 0.0);
+        i_plus_e[j][i] = i_plus_e[i][j];
+      }
+    }
+    Mat3<T> c = from_dmat<T>(dmul(i_plus_e, r));
+    const double eps0 = orthonormality_error(c);
+    ASSERT_GT(eps0, 1e-4);
+    for (int visit = 0; visit < 12; ++visit) {
+      const auto pair = static_cast<std::size_t>(visit % 3);
+      const std::size_t third = (pair + 2U) % 3U;
+      const Mat3<T> before = c;
+      sins::math::orthonormalize_row_pair(c, pair);
+      for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(Num<T>::bits(c(third, k)), Num<T>::bits(before(third, k)))
+            << "sample " << n << " pair " << pair;
+      }
+    }
+    EXPECT_LE(orthonormality_error(c), floor) << "sample " << n;
+    EXPECT_LE(max_abs_diff(c, r), 0.5 * eps0 * eps0 + 2.0 * floor) << "sample " << n;
+  }
+}
+
+TYPED_TEST(LinalgTest, RowPairOrthonormalizationConvergesWithoutRotating) {
+  using T = TypeParam;
+  check_row_pair_orthonormalization<T>(12, this->tol(16.0));
+  const Mat3<T> eye = sins::math::identity<T>();
+  const T one = lit<T>("1");
+  const T zero{};
+  const Mat3<T> perm{{{zero, -one, zero}, {zero, zero, one}, {-one, zero, zero}}};
+  for (std::size_t pair = 0; pair < 3; ++pair) {
+    Mat3<T> c = eye;
+    sins::math::orthonormalize_row_pair(c, pair);
+    expect_same_bits(c, eye);
+    c = perm;
+    sins::math::orthonormalize_row_pair(c, pair);
+    expect_same_bits(c, perm);
+  }
+}
+
 TYPED_TEST(LinalgTest, OrthonormalizeStepLeavesExactRotationsUnchanged) {
   using T = TypeParam;
   const T one = lit<T>("1");

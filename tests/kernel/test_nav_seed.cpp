@@ -149,9 +149,11 @@ TEST(SeedScheme, ParallelFlightMatchesClosedFormQ64) {
 // and it feeds back the roundings of C_BN's product with exp(phi_IB^) and of C_NE's with
 // exp(phi_EN^) (math::mul_with_feedback, navigator.hpp), factors that are nearly the same matrix
 // every step: rounded plainly they tilt q64 by 1.6e-16 rad/s, and its horizontal error reaches
-// 1.3e-7 m, 2.3 times f64's. Fed back, every error of q64 is below f64's: horizontal 4.7e-8
+// 1.3e-7 m, 2.3 times f64's. Fed back, every error of q64 is below f64's: horizontal 1.4e-8
 // against 5.6e-8 m, attitude 2.0e-14 against 1.6e-13 rad (f64 carries the rounding of its height
-// sum, navigator.hpp, so its height follows its vertical velocity error).
+// sum, navigator.hpp, so its height follows its vertical velocity error). The horizontal error
+// also depends on how q64 re-orthonormalises: a pair of rows per step keeps it at 1.4e-8 m, one
+// row per step (which rotates the matrix, mat3.hpp) made it 1.5e-7 m.
 TEST(SeedScheme, ParallelFlightQ64DoesNotLoseToF64) {
   const RunResult q64 = run_parallel_flight<PresetQ64>(parallel_45(), 0.0, kTenMinuteSteps,
                                                        sins::nav::VerticalMode::free);

@@ -359,4 +359,47 @@ template <Scalar T>
       [&](std::size_t i, std::size_t j) { return c.m[i][j] - correction.m[i][j]; });
 }
 
+// The first-order correction of orthonormalize_step restricted to rows i and j = i + 1 (mod 3),
+// written into C, the third row left as it is:
+//
+//   [r_i' r_j'] = [r_i r_j] - B [r_i r_j],   B = 1/2 [[e_ii, e_ij], [e_ij, e_jj]],
+//   e_pq = r_p . r_q - delta_pq.
+//
+// B is the block of H = 1/2 (C C^T - I) on rows i and j; being symmetric, it stretches those
+// rows back to unit length and orthogonality without rotating them (to first order), as
+// orthonormalize_step does for the whole matrix: e_ii, e_jj and e_ij go to second order in the
+// errors, and the errors of the pair with the third row change at second order only. Visited in
+// turn, the pairs (0, 1), (1, 2), (2, 0) correct the whole matrix. (A correction of one row alone,
+// r_i - sum_j h_ij r_j, is not symmetric: it rotates the matrix by a quarter of each
+// orthogonality error it removes, and on the 10-minute parallel flight of
+// tests/kernel/test_nav_seed.cpp those rotations of C_NE moved q64's position by 1e-7 m.)
+// Fixed point forms each element as one exactly summed pair of products, rounded once:
+// r_ik' = (1 - b_ii) r_ik - b_ij r_jk; floating point, whose 1 - b_ii would round to 1, as
+// r_ik - (b_ii r_ik + b_ij r_jk). The pair is an index at run time, and every pair takes the same
+// instructions (constant cost).
+template <Scalar T>
+constexpr void orthonormalize_row_pair(Mat3<T>& c, std::size_t i) {
+  const std::size_t j = i == 2U ? 0U : i + 1U;
+  const auto half_row_dot = [&](std::size_t p, std::size_t q) {
+    return detail::half_sum_of_products(c.m[p][0], c.m[q][0], c.m[p][1], c.m[q][1], c.m[p][2],
+                                        c.m[q][2]);
+  };
+  constexpr T half = lit<T>("0.5");
+  const T b_ii = half_row_dot(i, i) - half;
+  const T b_ij = half_row_dot(i, j);
+  const T b_jj = half_row_dot(j, j) - half;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const T c_ik = c.m[i][k];
+    const T c_jk = c.m[j][k];
+    if constexpr (is_fixed_v<T>) {
+      constexpr T one = lit<T>("1");
+      c.m[i][k] = sins::difference_of_products<T>(one - b_ii, c_ik, b_ij, c_jk);
+      c.m[j][k] = sins::difference_of_products<T>(one - b_jj, c_jk, b_ij, c_ik);
+    } else {
+      c.m[i][k] = c_ik - (b_ii * c_ik + b_ij * c_jk);
+      c.m[j][k] = c_jk - (b_ij * c_ik + b_jj * c_jk);
+    }
+  }
+}
+
 }  // namespace sins::math

@@ -21,6 +21,7 @@
 #include "sins/math/mixed.hpp"
 #include "sins/math/rotation.hpp"
 #include "sins/math/vec3.hpp"
+#include "sins/nav/preset.hpp"
 #include "sins/nav/state.hpp"
 #include "sins/scalar/traits.hpp"
 
@@ -155,7 +156,7 @@ class Navigator {
     adams_ = {t.omega_in_n, t.omega_en_n, t.vdot_gc};
     scheme_ = scheme_type{};
     scheme_.reset(tau_s);
-    orthonormalize_c_bn_next_ = true;
+    orthonormalization_phase_ = 0U;
     status_ = 0U;
   }
 
@@ -223,7 +224,7 @@ class Navigator {
     if constexpr (std::is_floating_point_v<D>) {
       math::Mat3<D> dc_ne =
           state_.c_ne * math::small_horizontal_rotation_increment<D>(adams_en(0), adams_en(1));
-      if constexpr (!P::orthonormalize_in_turn) {
+      if constexpr (P::orthonormalization == Orthonormalization::every_step) {
         // Corrected every step (below): C_NE,m-1's orthonormality correction joins the increment,
         // so that one carried sum takes both.
         dc_ne = dc_ne - math::orthonormality_correction(state_.c_ne);
@@ -264,11 +265,13 @@ class Navigator {
     }
 
     // Keep both matrices orthonormal with first-order corrections on a fixed schedule, the same
-    // work every step (P::orthonormalize_in_turn): either C_BN and C_NE in turn, one per step, each
-    // corrected every 2 ms; or both every step. Single precision needs the latter: there the
-    // per-step attitude increments of a slow carrier are of the order of the rounding itself, and
-    // correcting C_BN only every other step lets that rounding drift (60 times the attitude error
-    // over an hour standing still).
+    // work every step (P::orthonormalization, preset.hpp): both matrices every step; or C_BN and
+    // C_NE in turn, one per step, each corrected every 2 ms; or a pair of rows of one matrix per
+    // step, the matrices alternately and each matrix's pairs (0, 1), (1, 2), (2, 0) in turn, so
+    // each pair every 6 ms.
+    // Single precision needs every step: there the per-step attitude increments of a slow carrier
+    // are of the order of the rounding itself, and correcting C_BN only every other step lets that
+    // rounding drift (60 times the attitude error over an hour standing still).
     // Where both are corrected every step (binary32), C_NE's correction has already been added
     // with its increment, its rounding carried (above): the corrections are below an ulp too, and
     // subtracted plainly they moved binary32's position by 555 m on the 10-minute parallel flight
@@ -277,10 +280,20 @@ class Navigator {
     // alone made binary32's attitude at rest 500 times worse. (In binary64 the same carry moves
     // the position on that flight by 4e-8 m and is left out: corrected in turn, each step costs the
     // same with the plain form.)
-    if constexpr (P::orthonormalize_in_turn) {
-      math::Mat3<D>& corrected = orthonormalize_c_bn_next_ ? state_.c_bn : state_.c_ne;
+    // Fixed point corrects a pair of rows per step: its products round to an absolute LSB of
+    // 8.7e-19 with their errors fed back, so the matrices leave orthonormality by a few LSB between
+    // two visits, and the pair costs about half the products of a whole matrix (on the parallel
+    // flight of tests/kernel/test_nav_seed.cpp q64's horizontal error went from 4.7e-8 to
+    // 1.4e-8 m with it).
+    if constexpr (P::orthonormalization == Orthonormalization::row_pairs_in_turn) {
+      const unsigned phase = orthonormalization_phase_;
+      math::Mat3<D>& corrected = (phase & 1U) == 0U ? state_.c_bn : state_.c_ne;
+      math::orthonormalize_row_pair(corrected, phase >> 1U);
+      orthonormalization_phase_ = static_cast<std::uint8_t>(phase == 5U ? 0U : phase + 1U);
+    } else if constexpr (P::orthonormalization == Orthonormalization::matrices_in_turn) {
+      math::Mat3<D>& corrected = orthonormalization_phase_ == 0U ? state_.c_bn : state_.c_ne;
       corrected = math::orthonormalize_step(corrected);
-      orthonormalize_c_bn_next_ = !orthonormalize_c_bn_next_;
+      orthonormalization_phase_ = static_cast<std::uint8_t>(orthonormalization_phase_ ^ 1U);
     } else {
       state_.c_bn = math::orthonormalize_step(state_.c_bn);
       if constexpr (!std::is_floating_point_v<D>) {
@@ -340,7 +353,7 @@ class Navigator {
   VerticalLoop<P> loop_{};
   RoundingResidual phi_in_residual_[3]{};  // error feedback of phi_IN (fixed point)
   VerticalMode mode_ = VerticalMode::free;
-  bool orthonormalize_c_bn_next_ = true;
+  std::uint8_t orthonormalization_phase_ = 0U;  // the next matrix (and row) to correct
   std::uint32_t status_ = 0U;
   RoundingResidual phi_en_residual_[2]{};        // error feedback of phi_EN (fixed point)
   math::Mat3<typename P::dcm> c_ne_residual_{};  // carried rounding of C_NE (floating point)

@@ -12,6 +12,14 @@
 
 namespace sins::nav {
 
+// How the navigator keeps C_BN and C_NE orthonormal: a first-order correction on a fixed schedule,
+// the same work every step (navigator.hpp has the reasons for each preset's choice).
+enum class Orthonormalization : std::uint8_t {
+  every_step,         // both matrices, every step
+  matrices_in_turn,   // one matrix per step, C_BN and C_NE alternately: each every 2 steps
+  row_pairs_in_turn,  // two rows of one matrix per step (math::orthonormalize_row_pair)
+};
+
 // One floating type for every family.
 template <class Float>
 struct FloatPreset {
@@ -24,22 +32,22 @@ struct FloatPreset {
   using time = Float;    // s: the step tau
 };
 
-// orthonormalize_in_turn: the re-orthonormalisation schedule (navigator.hpp).
+// orthonormalization: the re-orthonormalisation schedule.
 struct PresetF32 : FloatPreset<float> {
   static constexpr const char* name = "f32";
-  static constexpr bool orthonormalize_in_turn = false;
+  static constexpr Orthonormalization orthonormalization = Orthonormalization::every_step;
 };
 
 struct PresetF64 : FloatPreset<double> {
   static constexpr const char* name = "f64";
-  static constexpr bool orthonormalize_in_turn = true;
+  static constexpr Orthonormalization orthonormalization = Orthonormalization::matrices_in_turn;
 };
 
 // 64-bit fixed point, saturating. Formats Qi.f (i integer bits besides the sign, f fraction bits);
 // docs/fixed-point-formats.md gives the range and resolution reasoning for each.
 struct PresetQ64 {
   static constexpr const char* name = "q64";
-  static constexpr bool orthonormalize_in_turn = true;
+  static constexpr Orthonormalization orthonormalization = Orthonormalization::row_pairs_in_turn;
   using dcm = Fixed<std::int64_t, 60>;     // Q3.60: |x| < 8, LSB 8.7e-19
   using angle = Fixed<std::int64_t, 60>;   // Q3.60: |x| < 8 rad, LSB 8.7e-19 rad
   using rate = Fixed<std::int64_t, 55>;    // Q8.55: |x| < 256 rad/s, LSB 2.8e-17 rad/s

@@ -553,6 +553,39 @@ template <class W, class SR, class Overflow, class SA, class SB>
   }
 }
 
+// a b + carried for 64-bit raw values, exactly, rounded to nearest even after a right shift by
+// `shift` (1 <= shift <= 62) and narrowed to 64 bits with the overflow policy; the low 64 bits of
+// the sum before rounding go to `sum_low`. |a b| <= 2^126 and |carried| <= 2^62, so the sum never
+// leaves the signed 128-bit range. W selects the native or the portable two-word path.
+template <class W, class Overflow>
+[[nodiscard]] SINS_FIXED_INLINE constexpr std::int64_t mul_raw_carried(
+    std::int64_t a, std::int64_t b, unsigned shift, std::int64_t carried, std::uint64_t& sum_low) {
+  using I = typename SignedWide<W>::type;
+  if constexpr (std::is_void_v<I>) {
+    const auto c = static_cast<std::uint64_t>(carried);
+    const U128 sum = add(signed_wide_mul(a, b), U128{sign_word(c), c});
+    sum_low = sum.lo;
+#if defined(__arm__) && defined(__ARM_FEATURE_DSP) && defined(__thumb2__)
+    // Armv7E-M, saturating, 32 < shift < 64: rounded and narrowed in one block, as a product is
+    // (mul_raw_two_word); the sum cannot wrap, so its top word has its sign.
+    if constexpr (Overflow::saturates) {
+      if (!std::is_constant_evaluated() && shift > 32U && shift < 64U) {
+        const auto w3 = static_cast<std::uint32_t>(sum.hi >> 32U);
+        return armv7em_round_narrow(static_cast<std::uint32_t>(sum.lo),
+                                    static_cast<std::uint32_t>(sum.lo >> 32U),
+                                    static_cast<std::uint32_t>(sum.hi), w3, w3, shift);
+      }
+    }
+#endif
+    const U128 q = sar_round_even(sum, shift);
+    return narrow_two_word<Overflow>(q, is_negative(q));
+  } else {
+    const I sum = static_cast<I>(static_cast<I>(a) * static_cast<I>(b) + static_cast<I>(carried));
+    sum_low = static_cast<std::uint64_t>(static_cast<W>(sum));
+    return narrow_signed<std::int64_t, Overflow>(shr_round_even_signed<I, W>(sum, shift));
+  }
+}
+
 // Raw result of a quotient: (a * 2^-fa) / (b * 2^-fb) with `fr` fractional bits, rounded to nearest
 // even. Requires 0 <= fr - fa + fb and that |a| * 2^(fr - fa + fb) fits the wide type.
 template <class W, class SR, class Overflow, class SA, class SB>
@@ -1062,34 +1095,34 @@ struct RoundingResidual {
   std::int64_t units = 0;
 };
 
-// a * b rounded into R with error feedback: the residual the previous call left is added to the
-// exact product before rounding, and the new residual is kept, so that over n calls the sum of
-// the results stays within one LSB of R of the exact sum, instead of drifting by up to n / 2 LSB
-// when the roundings repeat (constant inputs). q1 = round(a b) comes from mul<R>; the exact
-// remainder a b - q1 2^s needs only the low 64 bits of the product (|remainder| <= 2^(s-1)), and
-// with the residual r it gives t = remainder + r in [-2^s, 2^s]; the correction is
-// round_half_up(t / 2^s) in {-1, 0, 1}, the new residual t minus that correction times 2^s.
-// Requires 1 <= s = A::frac_bits + B::frac_bits - R::frac_bits <= 62. Branch-free: constant cost.
+// a * b rounded into R with error feedback: the residual the previous call left joins the exact
+// product before it is rounded once (to nearest even), and the new residual is what that rounding
+// dropped, a b + r - q 2^s with |a b + r - q 2^s| <= 2^(s-1), taken from the low 64 bits of the
+// sum. So over n calls the sum of the results stays within half an LSB of R of the exact sum,
+// instead of drifting by up to n / 2 LSB when the roundings repeat (constant inputs), and each
+// result is within one LSB of the exact product. When q saturates, the remainder against the
+// saturated value is wrapped into [-2^s, 2^s), so the residual stays bounded. 64-bit storage,
+// saturating, 1 <= s = A::frac_bits + B::frac_bits - R::frac_bits <= 62. Branch-free.
 template <FixedPoint R, FixedPoint A, FixedPoint B>
-[[nodiscard]] constexpr R mul_with_feedback(A a, B b, RoundingResidual& residual) {
+[[nodiscard]] SINS_FIXED_INLINE constexpr R mul_with_feedback(A a, B b,
+                                                              RoundingResidual& residual) {
   constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
+  static_assert(std::is_same_v<typename R::storage_type, std::int64_t> &&
+                    std::is_same_v<typename A::storage_type, std::int64_t> &&
+                    std::is_same_v<typename B::storage_type, std::int64_t> &&
+                    R::overflow_policy::saturates,
+                "error feedback on a product is for 64-bit saturating formats");
   static_assert(shift >= 1 && shift <= 62, "the residual must fit 63 bits");
-  const R q1 = mul<R>(a, b);
-  const auto low_product =
-      static_cast<std::uint64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(a.raw())) *
-                                 static_cast<std::uint64_t>(static_cast<std::int64_t>(b.raw())));
-  const auto q1_scaled = static_cast<std::uint64_t>(
-      static_cast<std::uint64_t>(static_cast<std::int64_t>(q1.raw())) << shift);
-  // Clamped, so that a saturated q1 (whose remainder means nothing) moves it by one LSB at most.
-  constexpr std::int64_t kUnit = std::int64_t{1} << shift;
-  const auto remainder = static_cast<std::int64_t>(low_product - q1_scaled);
-  std::int64_t t = static_cast<std::int64_t>(static_cast<std::uint64_t>(remainder) +
-                                             static_cast<std::uint64_t>(residual.units));
-  t = t > kUnit ? kUnit : t;
-  t = t < -kUnit ? -kUnit : t;
-  const std::int64_t correction = (t + kUnit / 2) >> shift;  // floor((t + 2^(s-1)) / 2^s)
-  residual.units = t - correction * kUnit;
-  return q1 + R::from_raw(static_cast<typename R::storage_type>(correction));
+  std::uint64_t sum_low = 0;
+  const R q =
+      R::from_raw(detail::mul_raw_carried<detail::WiderWide<A, B>, typename R::overflow_policy>(
+          a.raw(), b.raw(), static_cast<unsigned>(shift), residual.units, sum_low));
+  constexpr unsigned kSpare = 63U - static_cast<unsigned>(shift);
+  const std::uint64_t remainder =
+      sum_low - (static_cast<std::uint64_t>(q.raw()) << static_cast<unsigned>(shift));
+  // Bits 0..shift of the remainder, sign-extended: the remainder itself unless q saturated.
+  residual.units = static_cast<std::int64_t>(remainder << kSpare) >> kSpare;
+  return q;
 }
 
 // (a0 b0 + a1 b1) + a2 b2 rounded into R with error feedback, as mul_with_feedback does for one
