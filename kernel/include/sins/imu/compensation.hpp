@@ -29,6 +29,8 @@
 // terms are then exact. Again no division in the cycle.
 #pragma once
 
+#include <type_traits>
+
 #include "sins/math/mat3.hpp"
 #include "sins/math/mixed.hpp"
 #include "sins/math/vec3.hpp"
@@ -123,15 +125,28 @@ template <class P>
 // so that it does not rectify into a velocity drift; a quadratic fit leaves an O(tau^3
 // d3omega/dt3) error in phase with omega_dot, which does (1.2e-3 m/s in 60 s of 1 deg, 10 Hz
 // coning, against 8.7e-5 m/s with the cubic, the same as without any size effect).
+// Fixed point sums 11/6 x0 + 3/2 x2 - 1/3 x3 exactly and rounds it once (sins::sum_of_products),
+// then subtracts 3 x1, which is exact; floating point rounds each product and sum as written.
 template <class R, class D, class X>
 [[nodiscard]] constexpr math::Vec3<R> cubic_end_difference(const math::Vec3<X>& x0,
                                                            const math::Vec3<X>& x1,
                                                            const math::Vec3<X>& x2,
                                                            const math::Vec3<X>& x3) {
-  return (math::scale_as<R>(x0, lit<D>("1.833333333333333333333333")) -
-          math::scale_as<R>(x1, lit<D>("3"))) +
-         (math::scale_as<R>(x2, lit<D>("1.5")) -
-          math::scale_as<R>(x3, lit<D>("0.3333333333333333333333333")));
+  constexpr D c0 = lit<D>("1.833333333333333333333333");
+  constexpr D c3 = lit<D>("0.3333333333333333333333333");
+  if constexpr (is_fixed_v<R>) {
+    static_assert(std::is_same_v<R, X>, "3 x1 is exact in the samples' own format");
+    constexpr D c2 = lit<D>("1.5");
+    constexpr D minus_c3 = -c3;
+    const auto component = [&](int i) {
+      return sins::sum_of_products<R>(c0, x0.v[i], c2, x2.v[i], minus_c3, x3.v[i]) -
+             ((x1.v[i] + x1.v[i]) + x1.v[i]);
+    };
+    return {{component(0), component(1), component(2)}};
+  } else {
+    return (math::scale_as<R>(x0, c0) - math::scale_as<R>(x1, lit<D>("3"))) +
+           (math::scale_as<R>(x2, lit<D>("1.5")) - math::scale_as<R>(x3, c3));
+  }
 }
 
 template <class P>
