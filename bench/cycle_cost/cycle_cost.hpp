@@ -133,7 +133,7 @@ struct Budget {
   bool constant_step = true;
 };
 inline constexpr Budget m4_budgets[] = {
-    {"f32", 5000U, 7400U}, {"f64", 80000U, 80000U, false}, {"q64", 20000U, 53000U}};
+    {"f32", 5000U, 7400U}, {"f64", 80000U, 80000U, false}, {"q64", 20000U, 50000U}};
 
 // Warm-up cycles of one frame: the filter is armed after 7 samples, its output lags 3, and the
 // Adams scheme has its history two steps later.

@@ -50,7 +50,7 @@ namespace {
 constexpr sins::cost::Budget host_budgets[] = {
     {"f32", sins::cost::m4_budgets[0].whole_cycle, 9700U},
     {"f64", sins::cost::m4_budgets[1].whole_cycle, 9650U},
-    {"q64", sins::cost::m4_budgets[2].whole_cycle, 35000U}};
+    {"q64", sins::cost::m4_budgets[2].whole_cycle, 33500U}};
 
 // The part files' name without the part number.
 char g_out_base[1024];
