@@ -1095,33 +1095,48 @@ struct RoundingResidual {
   std::int64_t units = 0;
 };
 
+namespace detail {
+// The formats rounding with error feedback takes: 64-bit storage, saturating result.
+template <class R, class A, class B>
+inline constexpr bool feedback_formats_v =
+    (std::is_same_v<typename R::storage_type, std::int64_t> &&
+     std::is_same_v<typename A::storage_type, std::int64_t> &&
+     std::is_same_v<typename B::storage_type, std::int64_t> && R::overflow_policy::saturates);
+
+// The residual a rounding with feedback leaves, from the low 64 bits of the exact sum and the
+// rounded raw result q: bits 0..Shift of sum_low - q 2^Shift, sign-extended. That is the
+// remainder itself, |remainder| <= 2^(Shift-1), unless q saturated; then it is the remainder
+// wrapped into [-2^Shift, 2^Shift), so that the residual stays bounded.
+template <int Shift>
+[[nodiscard]] SINS_FIXED_INLINE constexpr std::int64_t feedback_residual(std::uint64_t sum_low,
+                                                                         std::int64_t q_raw) {
+  constexpr unsigned kSpare = 63U - static_cast<unsigned>(Shift);
+  const std::uint64_t remainder =
+      sum_low - (static_cast<std::uint64_t>(q_raw) << static_cast<unsigned>(Shift));
+  return static_cast<std::int64_t>(remainder << kSpare) >> kSpare;
+}
+}  // namespace detail
+
 // a * b rounded into R with error feedback: the residual the previous call left joins the exact
 // product before it is rounded once (to nearest even), and the new residual is what that rounding
 // dropped, a b + r - q 2^s with |a b + r - q 2^s| <= 2^(s-1), taken from the low 64 bits of the
 // sum. So over n calls the sum of the results stays within half an LSB of R of the exact sum,
 // instead of drifting by up to n / 2 LSB when the roundings repeat (constant inputs), and each
-// result is within one LSB of the exact product. When q saturates, the remainder against the
-// saturated value is wrapped into [-2^s, 2^s), so the residual stays bounded. 64-bit storage,
-// saturating, 1 <= s = A::frac_bits + B::frac_bits - R::frac_bits <= 62. Branch-free.
+// result is within one LSB of the exact product (detail::feedback_residual: also when q
+// saturates). 64-bit storage, saturating, 1 <= s = A::frac_bits + B::frac_bits - R::frac_bits
+// <= 62. Branch-free.
 template <FixedPoint R, FixedPoint A, FixedPoint B>
 [[nodiscard]] SINS_FIXED_INLINE constexpr R mul_with_feedback(A a, B b,
                                                               RoundingResidual& residual) {
   constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
-  static_assert(std::is_same_v<typename R::storage_type, std::int64_t> &&
-                    std::is_same_v<typename A::storage_type, std::int64_t> &&
-                    std::is_same_v<typename B::storage_type, std::int64_t> &&
-                    R::overflow_policy::saturates,
+  static_assert(detail::feedback_formats_v<R, A, B>,
                 "error feedback on a product is for 64-bit saturating formats");
   static_assert(shift >= 1 && shift <= 62, "the residual must fit 63 bits");
   std::uint64_t sum_low = 0;
   const R q =
       R::from_raw(detail::mul_raw_carried<detail::WiderWide<A, B>, typename R::overflow_policy>(
           a.raw(), b.raw(), static_cast<unsigned>(shift), residual.units, sum_low));
-  constexpr unsigned kSpare = 63U - static_cast<unsigned>(shift);
-  const std::uint64_t remainder =
-      sum_low - (static_cast<std::uint64_t>(q.raw()) << static_cast<unsigned>(shift));
-  // Bits 0..shift of the remainder, sign-extended: the remainder itself unless q saturated.
-  residual.units = static_cast<std::int64_t>(remainder << kSpare) >> kSpare;
+  residual.units = detail::feedback_residual<shift>(sum_low, q.raw());
   return q;
 }
 
@@ -1130,28 +1145,21 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
 // the new residual is what that rounding dropped, S + r - q 2^s with |S + r - q 2^s| <= 2^(s-1),
 // taken from the low 64 bits of the sum. So the rounding errors of a product repeated step after
 // step (a direction cosine matrix times a nearly constant rotation) do not add up: the sum of the
-// results stays within one LSB of the exact sum. When q saturates, the remainder against the
-// saturated value is wrapped into [-2^s, 2^s), so the residual stays bounded. 64-bit storage,
-// saturating, 4 <= s = A::frac_bits + B::frac_bits - R::frac_bits <= 62. Branch-free.
+// results stays within half an LSB of the exact sum (detail::feedback_residual: also when q
+// saturates). 64-bit storage, saturating, 4 <= s = A::frac_bits + B::frac_bits - R::frac_bits
+// <= 62. Branch-free.
 template <FixedPoint R, FixedPoint A, FixedPoint B>
 [[nodiscard]] SINS_FIXED_INLINE constexpr R fixed_dot3_with_feedback(A a0, B b0, A a1, B b1, A a2,
                                                                      B b2,
                                                                      RoundingResidual& residual) {
   constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
-  static_assert(std::is_same_v<typename R::storage_type, std::int64_t> &&
-                    std::is_same_v<typename A::storage_type, std::int64_t> &&
-                    std::is_same_v<typename B::storage_type, std::int64_t> &&
-                    R::overflow_policy::saturates,
+  static_assert(detail::feedback_formats_v<R, A, B>,
                 "error feedback on a dot product is for 64-bit saturating formats");
   static_assert(shift >= 4 && shift <= 62, "the residual must fit the wrapped-sum forms");
   std::uint64_t sum_low = 0;
   const R q = detail::signed_dot3<R>(a0, b0, a1, b1, a2, b2, {false, false, false}, residual.units,
                                      &sum_low);
-  constexpr unsigned kSpare = 63U - static_cast<unsigned>(shift);
-  const std::uint64_t remainder =
-      sum_low - (static_cast<std::uint64_t>(q.raw()) << static_cast<unsigned>(shift));
-  // Bits 0..shift of the remainder, sign-extended: the remainder itself unless q saturated.
-  residual.units = static_cast<std::int64_t>(remainder << kSpare) >> kSpare;
+  residual.units = detail::feedback_residual<shift>(sum_low, q.raw());
   return q;
 }
 
