@@ -891,6 +891,49 @@ void counts_section(std::string& o, const Inputs& in, const Axes& a) {
   o += "\n";
 }
 
+// For each scheme over its budget: its worst cycle split into the part paid once per cycle and the
+// part paid per sample period stepped, and the per-sample part that would fit the budget.
+void gap_table(std::string& o, const Inputs& in, const Axes& a) {
+  o += "#### What a budget leaves each sample period\n\n"
+       "A worst cycle is a part paid once per cycle (decode, output and the upkeep of the timing "
+       "records: the whole count less the three stages below) and a part paid once per sample "
+       "period stepped (filter, compensate, step). For the budget to hold on the same case, the "
+       "part per sample period may be at most (budget − part per cycle) / steps. Each scheme "
+       "over its budget:\n\n"
+       "| preset | scheme | worst case | steps | per cycle | per sample period | of it, the step "
+       "| per sample period within budget | change needed |\n"
+       "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const std::string& p : a.presets) {
+    for (const std::string& s : a.schemes) {
+      const WorstLine& w = *in.m4.find_worst(p, s);
+      if (w.whole <= w.budget) {
+        continue;
+      }
+      const CycleLine& c = worst_cycle(in.m4, w);
+      if (c.steps == 0) {
+        fail(fmt::format("{}: the worst cycle of {} {} over its budget steps no sample",
+                         in.m4.target, p, s));
+      }
+      const std::uint64_t per_samples = c.stage[1] + c.stage[2] + c.stage[3];
+      const std::uint64_t per_cycle = c.whole - per_samples;
+      const double per_sample = static_cast<double>(per_samples) / static_cast<double>(c.steps);
+      const double step = static_cast<double>(c.stage[3]) / static_cast<double>(c.steps);
+      std::string allowed = "none: the part per cycle exceeds the budget";
+      std::string change = "–";
+      if (w.budget > per_cycle) {
+        const double fit = static_cast<double>(w.budget - per_cycle) / static_cast<double>(c.steps);
+        allowed = grouped(static_cast<std::uint64_t>(fit));
+        change = fixed(100.0 * (fit / per_sample - 1.0), 0) + " %";
+      }
+      fmt::format_to(std::back_inserter(o), "| {} | {} | `{}/{}` | {} | {} | {} | {} | {} | {} |\n",
+                     p, s, w.motion, w.arrival, c.steps, grouped(per_cycle),
+                     grouped(static_cast<std::uint64_t>(per_sample)),
+                     grouped(static_cast<std::uint64_t>(step)), allowed, change);
+    }
+  }
+  o += "\n";
+}
+
 void budget_section(std::string& o, const Inputs& in, const Axes& a) {
   o += "## Cortex-M4F budgets\n\n"
        "The whole cycle's worst case on the Cortex-M4F against the budgets in instructions "
@@ -974,8 +1017,9 @@ void budget_section(std::string& o, const Inputs& in, const Axes& a) {
        "two steps per cycle (`docs/nav-cycle.md`). What each preset still spends, by the tables "
        "above:\n\n";
   o += missed;
-  o += "\n"
-       "Meeting the budgets takes changes of design rather than of code generation: an output "
+  o += "\n";
+  gap_table(o, in, a);
+  o += "Meeting the budgets takes changes of design rather than of code generation: an output "
        "frame computed at a lower rate or spread over the cycles between frames, fewer products "
        "per step (shared terms, first-order "
        "updates where the error analysis allows them), and a fixed-point format with 32-bit "
