@@ -911,8 +911,11 @@ void gap_table(std::string& o, const Inputs& in, const Axes& a) {
       }
       const CycleLine& c = worst_cycle(in.m4, w);
       if (c.steps == 0) {
-        fail(fmt::format("{}: the worst cycle of {} {} over its budget steps no sample",
-                         in.m4.target, p, s));
+        fmt::format_to(std::back_inserter(o),
+                       "| {} | {} | `{}/{}` | 0 | {} | – | – | none: the cycle steps no sample | – "
+                       "|\n",
+                       p, s, w.motion, w.arrival, grouped(c.whole));
+        continue;
       }
       const std::uint64_t per_samples = c.stage[1] + c.stage[2] + c.stage[3];
       const std::uint64_t per_cycle = c.whole - per_samples;
