@@ -182,6 +182,7 @@ using sins::nav::CompensatedRates;
 using sins::nav::PresetF32;
 using sins::nav::PresetF64;
 using sins::nav::PresetQ64;
+using sins::nav::PresetQ64Wrap;
 using sins::nav::SeedRates;
 
 BENCHMARK(BM_step<PresetF32, SeedRates>)->Name("step/f32/seed");
@@ -193,6 +194,10 @@ BENCHMARK(BM_step<PresetQ64, CompensatedIncrements>)->Name("step/q64/compensated
 BENCHMARK(BM_step<PresetF32, CompensatedRates>)->Name("step/f32/compensated-rates");
 BENCHMARK(BM_step<PresetF64, CompensatedRates>)->Name("step/f64/compensated-rates");
 BENCHMARK(BM_step<PresetQ64, CompensatedRates>)->Name("step/q64/compensated-rates");
+// q64's formats without its checks (sins::nav::PresetQ64Wrap): what saturation and status cost.
+BENCHMARK(BM_step<PresetQ64Wrap, SeedRates>)->Name("step/q64-wrap/seed");
+BENCHMARK(BM_step<PresetQ64Wrap, CompensatedIncrements>)->Name("step/q64-wrap/compensated");
+BENCHMARK(BM_step<PresetQ64Wrap, CompensatedRates>)->Name("step/q64-wrap/compensated-rates");
 BENCHMARK(BM_outputs<PresetF32>)->Name("outputs/f32");
 BENCHMARK(BM_outputs<PresetF64>)->Name("outputs/f64");
 BENCHMARK(BM_outputs<PresetQ64>)->Name("outputs/q64");

@@ -57,4 +57,21 @@ struct PresetQ64 {
   using time = Fixed<std::int64_t, 60>;    // Q3.60: LSB 8.7e-19 s
 };
 
+// PresetQ64's formats with the wrap policy: a result that leaves its format keeps its low bits
+// instead of saturating (and still raises FixedStatus::overflow). Not a navigation preset: a
+// wrapped value is far from the true one, where a saturated one is at the format's bound. It
+// exists to measure what saturation costs (sins_bench step/q64-wrap/<scheme>) and to test that it
+// never changes a result that fits (tests/kernel/test_nav_q64_wrap.cpp).
+struct PresetQ64Wrap {
+  static constexpr const char* name = "q64-wrap";
+  static constexpr Orthonormalization orthonormalization = PresetQ64::orthonormalization;
+  using dcm = Fixed<std::int64_t, 60, wrap>;
+  using angle = Fixed<std::int64_t, 60, wrap>;
+  using rate = Fixed<std::int64_t, 55, wrap>;
+  using accel = Fixed<std::int64_t, 52, wrap>;
+  using vel = Fixed<std::int64_t, 52, wrap>;
+  using height = Fixed<std::int64_t, 45, wrap>;
+  using time = Fixed<std::int64_t, 60, wrap>;
+};
+
 }  // namespace sins::nav

@@ -1016,7 +1016,7 @@ namespace detail {
 // s0 a0 b0 + s1 a1 b1 + s2 a2 b2 (s_i = -1 where subtract[i]) exactly, rounded once into R.
 // With `carried` (in units of the exact products' LSB) added to the sum before it is rounded, and
 // the sum's low 64 bits written to `sum_low` when it is given: both for fixed_dot3_with_feedback,
-// which takes the wrapped-sum forms only (64-bit storage, saturating, 4 <= shift <= 62).
+// which takes the wrapped-sum forms only (64-bit storage, 4 <= shift <= 62).
 template <FixedPoint R, FixedPoint A, FixedPoint B>
 [[nodiscard]] SINS_FIXED_INLINE constexpr R signed_dot3(A a0, B b0, A a1, B b1, A a2, B b2,
                                                         const bool (&subtract)[3],
@@ -1096,12 +1096,14 @@ struct RoundingResidual {
 };
 
 namespace detail {
-// The formats rounding with error feedback takes: 64-bit storage, saturating result.
+// The formats rounding with error feedback takes: 64-bit storage, either overflow policy (under
+// wrap the residual is taken from the low bits in the same way, and is the same whenever the result
+// fits).
 template <class R, class A, class B>
 inline constexpr bool feedback_formats_v =
     (std::is_same_v<typename R::storage_type, std::int64_t> &&
      std::is_same_v<typename A::storage_type, std::int64_t> &&
-     std::is_same_v<typename B::storage_type, std::int64_t> && R::overflow_policy::saturates);
+     std::is_same_v<typename B::storage_type, std::int64_t>);
 
 // The residual a rounding with feedback leaves, from the low 64 bits of the exact sum and the
 // rounded raw result q: bits 0..Shift of sum_low - q 2^Shift, sign-extended. That is the
@@ -1123,14 +1125,14 @@ template <int Shift>
 // sum. So over n calls the sum of the results stays within half an LSB of R of the exact sum,
 // instead of drifting by up to n / 2 LSB when the roundings repeat (constant inputs), and each
 // result is within one LSB of the exact product (detail::feedback_residual: also when q
-// saturates). 64-bit storage, saturating, 1 <= s = A::frac_bits + B::frac_bits - R::frac_bits
+// saturates). 64-bit storage, 1 <= s = A::frac_bits + B::frac_bits - R::frac_bits
 // <= 62. Branch-free.
 template <FixedPoint R, FixedPoint A, FixedPoint B>
 [[nodiscard]] SINS_FIXED_INLINE constexpr R mul_with_feedback(A a, B b,
                                                               RoundingResidual& residual) {
   constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
   static_assert(detail::feedback_formats_v<R, A, B>,
-                "error feedback on a product is for 64-bit saturating formats");
+                "error feedback on a product is for 64-bit formats");
   static_assert(shift >= 1 && shift <= 62, "the residual must fit 63 bits");
   std::uint64_t sum_low = 0;
   const R q =
@@ -1146,7 +1148,7 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
 // taken from the low 64 bits of the sum. So the rounding errors of a product repeated step after
 // step (a direction cosine matrix times a nearly constant rotation) do not add up: the sum of the
 // results stays within half an LSB of the exact sum (detail::feedback_residual: also when q
-// saturates). 64-bit storage, saturating, 4 <= s = A::frac_bits + B::frac_bits - R::frac_bits
+// saturates). 64-bit storage, 4 <= s = A::frac_bits + B::frac_bits - R::frac_bits
 // <= 62. Branch-free.
 template <FixedPoint R, FixedPoint A, FixedPoint B>
 [[nodiscard]] SINS_FIXED_INLINE constexpr R fixed_dot3_with_feedback(A a0, B b0, A a1, B b1, A a2,
@@ -1154,7 +1156,7 @@ template <FixedPoint R, FixedPoint A, FixedPoint B>
                                                                      RoundingResidual& residual) {
   constexpr int shift = A::frac_bits + B::frac_bits - R::frac_bits;
   static_assert(detail::feedback_formats_v<R, A, B>,
-                "error feedback on a dot product is for 64-bit saturating formats");
+                "error feedback on a dot product is for 64-bit formats");
   static_assert(shift >= 4 && shift <= 62, "the residual must fit the wrapped-sum forms");
   std::uint64_t sum_low = 0;
   const R q = detail::signed_dot3<R>(a0, b0, a1, b1, a2, b2, {false, false, false}, residual.units,
