@@ -194,7 +194,7 @@ BENCHMARK(BM_step<PresetQ64, CompensatedIncrements>)->Name("step/q64/compensated
 BENCHMARK(BM_step<PresetF32, CompensatedRates>)->Name("step/f32/compensated-rates");
 BENCHMARK(BM_step<PresetF64, CompensatedRates>)->Name("step/f64/compensated-rates");
 BENCHMARK(BM_step<PresetQ64, CompensatedRates>)->Name("step/q64/compensated-rates");
-// q64's formats without its checks (sins::nav::PresetQ64Wrap): what saturation and status cost.
+// q64's formats wrapping instead of saturating (sins::nav::PresetQ64Wrap): what saturation costs.
 BENCHMARK(BM_step<PresetQ64Wrap, SeedRates>)->Name("step/q64-wrap/seed");
 BENCHMARK(BM_step<PresetQ64Wrap, CompensatedIncrements>)->Name("step/q64-wrap/compensated");
 BENCHMARK(BM_step<PresetQ64Wrap, CompensatedRates>)->Name("step/q64-wrap/compensated-rates");
